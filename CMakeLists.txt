@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(sphase VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(SPHASE_NATIVE "Optimise for the build machine's CPU" ON)
+option(SPHASE_BUILD_TESTS "Build the tests" ON)
+option(SPHASE_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(sphase_warnings INTERFACE)
+target_compile_options(sphase_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+add_subdirectory(src)
+add_subdirectory(apps/sphase)
+
+if(SPHASE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPHASE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,160 @@
+// sphase: command-line program. Subcommands: run, cases, validate, bench.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "sphase/core/error.hpp"
+#include "sphase/engine/dispatch.hpp"
+#include "sphase/engine/runner.hpp"
+#include "sphase/io/case_config.hpp"
+#include "sphase/io/interrupt.hpp"
+#include "sphase/validation/validations.hpp"
+
+namespace {
+
+using namespace sphase;
+
+const char* kDefaultCase = "rayleigh_taylor";
+
+std::string first_comment_line(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("description", 0) == 0) {
+      const auto q1 = line.find('"'), q2 = line.rfind('"');
+      if (q1 != std::string::npos && q2 > q1) return line.substr(q1 + 1, q2 - q1 - 1);
+    }
+  }
+  return "";
+}
+
+int list_cases() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(io::builtin_cases_dir()))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files)
+    std::printf("%-28s %s\n", f.stem().string().c_str(), first_comment_line(f).c_str());
+  return 0;
+}
+
+void print_result(const RunResult& r, const std::filesystem::path& out) {
+  std::printf("sphase: %s at t=%.6g after %ld steps in %.2f s: %zu fluid + %zu wall particles, "
+              "%.4g fluid particle-steps/s, %.4g pair interactions/s\n",
+              r.status == RunResult::Status::Completed ? "finished" : "interrupted", r.time, r.steps,
+              r.wall_seconds, r.fluid_particles, r.wall_particles, r.particle_steps_per_second,
+              r.pairs_per_second);
+  if (!out.empty())
+    std::printf("sphase: output in %s (open fluid.pvd in ParaView; diagnostics.csv, parameters.toml)\n",
+                out.string().c_str());
+}
+
+int run_case(const std::string& name, const std::vector<std::string>& sets, std::filesystem::path out, bool quiet) {
+  const auto file = io::resolve_case(name);
+  auto lc = io::load_case(file, sets);
+  if (out.empty()) out = std::filesystem::path("output") / lc.config.name;
+  RunOptions opt{out, quiet, lc.config.write_vtk, lc.resolved_toml};
+  std::printf("sphase: case %s (%s), %d-D, output to %s, %d threads\n", lc.config.name.c_str(),
+              file.string().c_str(), lc.config.dim, out.string().c_str(), omp_get_max_threads());
+  io::install_interrupt_handler();
+  const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
+    WcsphSolver<D, K> solver(lc.config);
+    std::printf("sphase: %zu fluid particles, %zu wall particles, dt0 = %.4g, sound speed max = %.4g\n",
+                solver.fluid().size(), solver.walls().size(), solver.dt(), solver.max_sound_speed());
+    Runner<D, K> runner(solver, opt);
+    return runner.run();
+  });
+  print_result(r, out);
+  if (lc.config.name == "rayleigh_taylor")
+    std::printf("sphase: plot the interface against Grenier et al. (2009) with `sphase validate rayleigh_taylor`\n");
+  return r.status == RunResult::Status::Interrupted ? 130 : 0;
+}
+
+int bench_case(const std::string& name, std::vector<std::string> sets, long steps) {
+  const auto file = io::resolve_case(name);
+  sets.push_back("time.max_steps=" + std::to_string(steps));
+  sets.push_back("output.vtk=false");
+  auto lc = io::load_case(file, sets);
+  lc.config.t_end = 1e30;
+  lc.config.output_interval = 1e30;
+  const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
+    WcsphSolver<D, K> solver(lc.config);
+    RunOptions opt{"", true, false, ""};
+    Runner<D, K> runner(solver, opt);
+    return runner.run();
+  });
+  std::printf("bench case=%s dim=%d N_fluid=%zu N_wall=%zu threads=%d steps=%ld wall_s=%.3f "
+              "steps_per_s=%.4g fluid_particle_steps_per_s=%.4g pair_interactions_per_s=%.4g\n",
+              lc.config.name.c_str(), lc.config.dim, r.fluid_particles, r.wall_particles, omp_get_max_threads(),
+              r.steps, r.wall_seconds, r.steps / r.wall_seconds, r.particle_steps_per_second, r.pairs_per_second);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphase: multiphase SPH for buoyancy-driven flows (Hu & Adams WCSPH)"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "number of OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+
+  std::string case_name = kDefaultCase;
+  std::vector<std::string> sets;
+  std::string output;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a case file or a built-in case (default: rayleigh_taylor)");
+  run->add_option("case", case_name, "case file or built-in case name");
+  run->add_option("--set", sets, "override a case key, e.g. --set time.end=2 (repeatable)");
+  run->add_option("--output,-o", output, "output folder (default: output/<case name>)");
+  run->add_flag("--quiet,-q", quiet, "no progress report");
+  run->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+
+  app.add_subcommand("cases", "list the built-in cases");
+
+  std::string vname;
+  bool vlist = false;
+  std::string voutput;
+  std::vector<std::string> vsets;
+  auto* val = app.add_subcommand("validate", "run a validation case against its reference");
+  val->add_option("name", vname, "validation name (see --list)");
+  val->add_flag("--list", vlist, "list the validations");
+  val->add_option("--output,-o", voutput, "output folder (default: output/validate/<name>)");
+  val->add_option("--set", vsets, "override a case key (e.g. particles.resolution=120)");
+  val->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+
+  std::string bname = kDefaultCase;
+  long bsteps = 50;
+  std::vector<std::string> bsets;
+  auto* bench = app.add_subcommand("bench", "measure throughput (particle-steps/s, pairs/s) on a case");
+  bench->add_option("case", bname, "case file or built-in case name");
+  bench->add_option("--steps", bsteps, "number of time steps to time")->check(CLI::PositiveNumber);
+  bench->add_option("--set", bsets, "override a case key");
+  bench->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+
+  CLI11_PARSE(app, argc, argv);
+  if (threads > 0) omp_set_num_threads(threads);
+  try {
+    if (run->parsed()) return run_case(case_name, sets, output, quiet);
+    if (app.got_subcommand("cases")) return list_cases();
+    if (val->parsed()) {
+      if (vlist || vname.empty()) return validation::list();
+      return validation::run(vname, voutput.empty() ? std::filesystem::path("output/validate") / vname
+                                                   : std::filesystem::path(voutput), vsets);
+    }
+    if (bench->parsed()) return bench_case(bname, bsets, bsteps);
+  } catch (const InstabilityError& e) {
+    std::fprintf(stderr, "\nsphase: error: %s\nsphase: the last state is in unstable_state.vtp in the output folder\n", e.what());
+    return 3;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "sphase: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sphase: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

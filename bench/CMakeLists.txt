@@ -1,0 +1,1 @@
+add_executable(sphase_bench bench_placeholder.cpp)

@@ -1,0 +1,153 @@
+#include "sphase/cases/lattice_fill.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include "sphase/cases/expression.hpp"
+#include "sphase/core/error.hpp"
+
+namespace sphase::cases {
+
+namespace {
+
+// A region with its surface expression compiled once.
+template <int D>
+struct CompiledRegion {
+  const RegionConfig* region;
+  std::optional<Expression> height;
+  std::vector<CompiledRegion> parts;
+
+  explicit CompiledRegion(const RegionConfig& r) : region(&r) {
+    if (r.shape == RegionConfig::Shape::Below || r.shape == RegionConfig::Shape::Above) {
+      std::vector<std::string> vars{"x"};
+      if (D == 3) vars.push_back("y");
+      height = Expression::parse(r.height, vars);
+    }
+    for (const auto& p : r.parts) parts.emplace_back(p);
+  }
+
+  bool contains(const Vec<D>& x) const {
+    const RegionConfig& r = *region;
+    switch (r.shape) {
+      case RegionConfig::Shape::Box:
+        for (int d = 0; d < D; ++d)
+          if (x[d] < r.min[d] || x[d] > r.max[d]) return false;
+        return true;
+      case RegionConfig::Shape::Ball: {
+        Real s = 0;
+        for (int d = 0; d < D; ++d) s += (x[d] - r.centre[d]) * (x[d] - r.centre[d]);
+        return s <= r.radius * r.radius;
+      }
+      case RegionConfig::Shape::Below:
+      case RegionConfig::Shape::Above: {
+        std::array<double, 2> args{x[0], D == 3 ? x[1] : 0.0};
+        const double f = (*height)(std::span<const double>(args.data(), D - 1));
+        return r.shape == RegionConfig::Shape::Below ? x[D - 1] < f : x[D - 1] > f;
+      }
+      case RegionConfig::Shape::Union:
+        for (const auto& p : parts)
+          if (p.contains(x)) return true;
+        return false;
+    }
+    return false;
+  }
+};
+
+template <int D>
+void for_each_lattice_point(const std::array<long, D>& lo, const std::array<long, D>& hi,
+                            const std::function<void(const std::array<long, D>&)>& f) {
+  std::array<long, D> i = lo;
+  while (true) {
+    f(i);
+    int d = 0;
+    while (d < D) {
+      if (++i[d] < hi[d]) break;
+      i[d] = lo[d];
+      ++d;
+    }
+    if (d == D) return;
+  }
+}
+
+}  // namespace
+
+template <int D>
+std::array<long, D> lattice_counts(const SimulationConfig& cfg) {
+  std::array<long, D> n{};
+  for (int d = 0; d < D; ++d) {
+    const Real cells = (cfg.domain_max[d] - cfg.domain_min[d]) / cfg.dx;
+    n[d] = std::lround(cells);
+    SPHASE_REQUIRE(n[d] >= 1 && std::abs(cells - n[d]) < 1e-6 * std::max(1.0, cells),
+                   "domain length along axis " << d << " (" << cfg.domain_max[d] - cfg.domain_min[d]
+                   << ") is not a whole number of particle spacings (dx = " << cfg.dx << ")");
+  }
+  return n;
+}
+
+template <int D>
+bool region_contains(const RegionConfig& region, const Vec<D>& x) {
+  return CompiledRegion<D>(region).contains(x);
+}
+
+template <int D>
+FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
+  const auto n = lattice_counts<D>(cfg);
+  std::vector<CompiledRegion<D>> regions;
+  for (const auto& r : cfg.regions) regions.emplace_back(r);
+  FluidLattice<D> out;
+  for_each_lattice_point<D>(std::array<long, D>{}, n, [&](const std::array<long, D>& i) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
+    int phase = -1;
+    for (const auto& r : regions)
+      if (r.contains(x)) phase = r.region->phase;
+    if (phase >= 0) {
+      out.x.push_back(x);
+      out.phase.push_back(phase);
+    }
+  });
+  return out;
+}
+
+int wall_layer_count(const SimulationConfig& cfg) {
+  return static_cast<int>(std::ceil(cfg.support() / cfg.dx - 1e-9));
+}
+
+template <int D>
+WallLattice<D> fill_walls(const SimulationConfig& cfg) {
+  const auto n = lattice_counts<D>(cfg);
+  const long layers = wall_layer_count(cfg);
+  auto is_wall = [](BoundaryKind k) { return k == BoundaryKind::NoSlip || k == BoundaryKind::FreeSlip; };
+  std::array<long, D> lo{}, hi{};
+  for (int d = 0; d < D; ++d) {
+    lo[d] = is_wall(cfg.boundary[d][0]) ? -layers : 0;
+    hi[d] = n[d] + (is_wall(cfg.boundary[d][1]) ? layers : 0);
+  }
+  WallLattice<D> out;
+  for_each_lattice_point<D>(lo, hi, [&](const std::array<long, D>& i) {
+    bool outside = false, no_slip = false;
+    for (int d = 0; d < D; ++d) {
+      const int side = i[d] < 0 ? 0 : (i[d] >= n[d] ? 1 : -1);
+      if (side < 0) continue;
+      outside = true;
+      if (cfg.boundary[d][side] == BoundaryKind::NoSlip) no_slip = true;
+    }
+    if (!outside) return;
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
+    out.x.push_back(x);
+    out.no_slip.push_back(no_slip ? 1 : 0);
+  });
+  return out;
+}
+
+#define SPHASE_INSTANTIATE(D)                                                        \
+  template std::array<long, D> lattice_counts<D>(const SimulationConfig&);           \
+  template bool region_contains<D>(const RegionConfig&, const Vec<D>&);              \
+  template FluidLattice<D> fill_fluid<D>(const SimulationConfig&);                   \
+  template WallLattice<D> fill_walls<D>(const SimulationConfig&);
+SPHASE_INSTANTIATE(2)
+SPHASE_INSTANTIATE(3)
+#undef SPHASE_INSTANTIATE
+
+}  // namespace sphase::cases

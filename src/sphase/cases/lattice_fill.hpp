@@ -1,0 +1,44 @@
+#pragma once
+// Geometry builders: fill the domain's lattice with phases by regions (boxes, balls, regions
+// below/above a surface y = f(x) or z = f(x, y), unions; later regions override earlier ones)
+// and lay wall particles, as many layers as the kernel support needs, outside every wall side.
+#include <cstdint>
+#include <vector>
+
+#include "sphase/core/types.hpp"
+#include "sphase/engine/config.hpp"
+
+namespace sphase::cases {
+
+template <int D>
+struct FluidLattice {
+  std::vector<Vec<D>> x;
+  std::vector<std::int32_t> phase;
+};
+
+template <int D>
+struct WallLattice {
+  std::vector<Vec<D>> x;
+  std::vector<std::int32_t> no_slip;
+};
+
+/// Number of lattice points along each axis; the domain must be a whole number of spacings.
+template <int D>
+std::array<long, D> lattice_counts(const SimulationConfig& cfg);
+
+/// Lattice points lo + (i + ½) dx inside the domain that lie in some region, with their phase.
+template <int D>
+FluidLattice<D> fill_fluid(const SimulationConfig& cfg);
+
+/// Number of wall layers: enough to cover the kernel support.
+int wall_layer_count(const SimulationConfig& cfg);
+
+/// Wall particles on the same lattice, outside each no-slip or free-slip side (corners included).
+template <int D>
+WallLattice<D> fill_walls(const SimulationConfig& cfg);
+
+/// True when point x is inside the region (exposed for tests).
+template <int D>
+bool region_contains(const RegionConfig& region, const Vec<D>& x);
+
+}  // namespace sphase::cases

@@ -1,0 +1,74 @@
+#pragma once
+// Plain description of a run, filled from a case file (io/case_config) and consumed by the solver.
+// Everything is in SI-like consistent units chosen by the case.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sphase/core/types.hpp"
+
+namespace sphase {
+
+enum class BoundaryKind { NoSlip, FreeSlip, Periodic, Open };
+enum class KernelKind { WendlandC2, WendlandC4, CubicSpline };
+enum class DensityMethod { Summation, Continuity };
+
+struct PhaseConfig {
+  std::string name;
+  Real density = 1;      // reference density ρ0 [kg/m³]
+  Real viscosity = 0;    // dynamic viscosity μ [Pa s]
+  Real gamma = 7;        // Tait exponent [-]
+};
+
+/// A region of the domain filled with one phase; later regions override earlier ones.
+struct RegionConfig {
+  enum class Shape { Box, Ball, Below, Above, Union };
+  Shape shape = Shape::Box;
+  int phase = 0;                       // index into SimulationConfig::phases (unused for parts)
+  std::vector<Real> min, max;          // Box [m]
+  std::vector<Real> centre;            // Ball (circle in 2-D, sphere in 3-D) [m]
+  Real radius = 0;                     // Ball [m]
+  std::string height;                  // Below/Above: vertical coordinate of the surface, f(x) or f(x, y)
+  std::vector<RegionConfig> parts;     // Union
+};
+
+struct SimulationConfig {
+  std::string name = "case";
+  int dim = 2;
+  std::vector<Real> domain_min, domain_max;             // [m]
+  std::array<std::array<BoundaryKind, 2>, 3> boundary{};  // [axis][0 = min side, 1 = max side]
+
+  Real dx = 0;          // particle spacing [m]
+  Real h_over_dx = 1.5; // smoothing length / spacing [-]
+  KernelKind kernel = KernelKind::WendlandC2;
+  DensityMethod density = DensityMethod::Summation;
+
+  std::vector<PhaseConfig> phases;
+  int reference_phase = 0;       // phase whose sound speed is given
+  Real sound_speed = 0;          // sound speed of the reference phase [m/s] (sets p0)
+  Real background_pressure = 0;  // [Pa]
+
+  std::vector<Real> gravity;     // [m/s²]
+  Real gravity_ramp_time = 0;    // [s]
+
+  std::vector<RegionConfig> regions;
+
+  Real t_end = 1;
+  Real cfl = 0.25, viscous_factor = 0.125, force_factor = 0.25;
+  Real dt_max = 0;                 // 0: no limit [s]
+  long max_steps = 0;              // 0: no limit
+
+  Real output_interval = 0.1;      // [s]
+  std::vector<std::string> output_fields{"velocity", "pressure", "density", "phase"};
+  Real diagnostics_interval = 0;   // 0: same as the output interval [s]
+  bool write_vtk = true;
+
+  Real max_density_deviation = 0.5;   // stop when |ρ/ρ0 − 1| exceeds this [-]
+  Real dt_collapse_factor = 1e-4;     // stop when dt < factor · initial dt [-]
+
+
+  Real support() const { return 2 * h_over_dx * dx; }
+};
+
+}  // namespace sphase

@@ -1,0 +1,388 @@
+#pragma once
+// Weakly compressible multiphase SPH of Hu & Adams (2006) as used by Szewc & Pozorski:
+// number-density (eq. 14) or continuity (eq. 11) density, Tait EOS per phase (eq. 31), pressure
+// (eq. 15) and viscous (eq. 16) terms, body force, walls of Adami, Hu & Adams (2012), periodic
+// axes. Time integration: kick–drift–kick velocity Verlet with one force evaluation per step
+// (second order), adaptive step from the acoustic CFL, viscous and body-force limits.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "sphase/cases/lattice_fill.hpp"
+#include "sphase/core/error.hpp"
+#include "sphase/core/particle_set.hpp"
+#include "sphase/engine/config.hpp"
+#include "sphase/neighbors/cell_list.hpp"
+#include "sphase/physics/body_force/gravity.hpp"
+#include "sphase/physics/boundary/wall_adami2012.hpp"
+#include "sphase/physics/density/continuity_colagrossi2003.hpp"
+#include "sphase/physics/density/number_density_hu_adams2006.hpp"
+#include "sphase/physics/eos/tait.hpp"
+#include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
+#include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
+
+namespace sphase {
+
+/// Which limit set the current time step (reported in logs).
+enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum };
+
+template <int D, class Kernel>
+class WcsphSolver {
+ public:
+  using VecD = Vec<D>;
+
+  explicit WcsphSolver(const SimulationConfig& cfg)
+      : cfg_(cfg), kernel_(cfg.h_over_dx * cfg.dx), support_(cfg.support()),
+        eta2_(1e-4 * kernel_.h * kernel_.h) {
+    SPHASE_REQUIRE(cfg.dim == D, "internal: dimension mismatch");
+    setup_phases();
+    setup_box();
+    build_particles();
+    evaluate();
+    dt_ = compute_dt();
+    dt_initial_ = dt_;
+  }
+
+  /// Advances the state by one time step of the current size.
+  void step() {
+    const Real dt = dt_;
+    const std::size_t n = fluid_.size();
+    const bool continuity = cfg_.density == DensityMethod::Continuity;
+    VecD* x = fluid_.x.data(); VecD* v = fluid_.v.data(); const VecD* a = fluid_.a.data();
+    Real* rho = fluid_.rho.data(); const Real* drho = fluid_.drho.data();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (0.5 * dt) * a[i];
+      if (continuity) rho[i] += 0.5 * dt * drho[i];
+      x[i] += dt * v[i];
+      wrap_periodic(x[i]);
+    }
+    time_ += dt;
+    ++step_;
+    evaluate();
+    x = fluid_.x.data(); v = fluid_.v.data(); a = fluid_.a.data();
+    rho = fluid_.rho.data(); drho = fluid_.drho.data();
+    Real* p = fluid_.p.data(); Real* vol = fluid_.vol.data();
+    const Real* m = fluid_.mass.data(); const std::int32_t* ph = fluid_.phase.data();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (0.5 * dt) * a[i];
+      if (continuity) {
+        rho[i] += 0.5 * dt * drho[i];
+        p[i] = eos_[ph[i]].pressure(rho[i]);
+        vol[i] = m[i] / rho[i];
+      }
+    }
+    check_stability();
+    dt_ = compute_dt();
+  }
+
+  Real time() const { return time_; }
+  long steps() const { return step_; }
+  Real dt() const { return dt_; }
+  StepLimit step_limit() const { return limit_; }
+  /// Fluid–fluid and fluid–wall pairs visited in the last force evaluation (all passes).
+  std::uint64_t pair_count() const { return pairs_; }
+  Real max_sound_speed() const { return c_max_; }
+
+  const FluidSet<D>& fluid() const { return fluid_; }
+  FluidSet<D>& fluid() { return fluid_; }
+  const WallSet<D>& walls() const { return walls_; }
+  const SimulationConfig& config() const { return cfg_; }
+  const std::vector<TaitEos>& eos() const { return eos_; }
+  const Kernel& kernel() const { return kernel_; }
+  const Box<D>& box() const { return box_; }
+  const CellList<D>& fluid_cells() const { return fluid_cells_; }
+  VecD gravity_now() const { return gravity_.at(time_); }
+
+  /// Shortens the next step so that it ends exactly at t_target (for output times).
+  void clip_dt_to(Real t_target) {
+    if (time_ + dt_ > t_target && t_target > time_) dt_ = t_target - time_;
+  }
+
+  /// Restores a saved state (checkpoint restart); recomputes the derived fields.
+  void restore(Real time, long step, Real dt) {
+    time_ = time; step_ = step;
+    evaluate();
+    dt_ = dt;
+  }
+
+  /// Recomputes density, pressure, wall fields and accelerations at the current positions.
+  void evaluate() {
+    sort_particles();
+    if (cfg_.density == DensityMethod::Summation) number_density_pass();
+    else state_from_density();
+    wall_pass();
+    force_pass();
+  }
+
+ private:
+  void setup_phases() {
+    SPHASE_REQUIRE(!cfg_.phases.empty(), "no phases defined");
+    const PhaseConfig& ref = cfg_.phases[cfg_.reference_phase];
+    const Real p0 = ref.density * cfg_.sound_speed * cfg_.sound_speed / ref.gamma;
+    c_max_ = 0;
+    nu_max_ = 0;
+    for (const auto& ph : cfg_.phases) {
+      eos_.push_back(TaitEos{ph.density, ph.gamma, p0, cfg_.background_pressure});
+      mu_.push_back(ph.viscosity);
+      c_max_ = std::max(c_max_, eos_.back().sound_speed());
+      nu_max_ = std::max(nu_max_, ph.viscosity / ph.density);
+    }
+    for (int d = 0; d < D; ++d) gravity_.g[d] = cfg_.gravity.empty() ? 0 : cfg_.gravity[d];
+    gravity_.ramp_time = cfg_.gravity_ramp_time;
+  }
+
+  void setup_box() {
+    for (int d = 0; d < D; ++d) {
+      box_.lo[d] = cfg_.domain_min[d];
+      box_.hi[d] = cfg_.domain_max[d];
+      box_.periodic[d] = cfg_.boundary[d][0] == BoundaryKind::Periodic;
+    }
+    const Real margin = (cases::wall_layer_count(cfg_) + 1) * cfg_.dx + support_;
+    fluid_cells_.configure(box_, support_, margin);
+    wall_cells_.configure(box_, support_, margin);
+  }
+
+  void build_particles() {
+    const auto lattice = cases::fill_fluid<D>(cfg_);
+    SPHASE_REQUIRE(!lattice.x.empty(), "the case's regions place no fluid particle in the domain");
+    const Real lattice_volume = std::pow(cfg_.dx, D);
+    fluid_.resize(lattice.x.size());
+    for (std::size_t i = 0; i < lattice.x.size(); ++i) {
+      const int ph = lattice.phase[i];
+      fluid_.x[i] = lattice.x[i];
+      fluid_.v[i] = VecD{};
+      fluid_.a[i] = VecD{};
+      fluid_.phase[i] = ph;
+      fluid_.mass[i] = cfg_.phases[ph].density * lattice_volume;
+      fluid_.rho[i] = cfg_.phases[ph].density;
+      fluid_.drho[i] = 0;
+      fluid_.vol[i] = lattice_volume;
+      fluid_.p[i] = eos_[ph].pressure(fluid_.rho[i]);
+      fluid_.id[i] = static_cast<std::int64_t>(i);
+    }
+    const auto wl = cases::fill_walls<D>(cfg_);
+    walls_.resize(wl.x.size());
+    for (std::size_t i = 0; i < wl.x.size(); ++i) {
+      walls_.x[i] = wl.x[i];
+      walls_.v_wall[i] = VecD{};
+      walls_.v_ghost[i] = VecD{};
+      walls_.vol[i] = lattice_volume;
+      walls_.p[i] = cfg_.background_pressure;
+      walls_.no_slip[i] = wl.no_slip[i];
+      walls_.id[i] = static_cast<std::int64_t>(i);
+    }
+    walls_.reorder(wall_cells_.build(walls_.x));
+    wall_cells_.build(walls_.x);
+  }
+
+  void wrap_periodic(VecD& x) const {
+    for (int d = 0; d < D; ++d) {
+      if (!box_.periodic[d]) continue;
+      const Real L = box_.length(d);
+      if (x[d] < box_.lo[d]) x[d] += L;
+      else if (x[d] >= box_.hi[d]) x[d] -= L;
+    }
+  }
+
+  void sort_particles() {
+    const auto& order = fluid_cells_.build(fluid_.x);
+    bool identity = true;
+    for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+    if (!identity) {
+      fluid_.reorder(order);
+      fluid_cells_.build(fluid_.x);
+    }
+  }
+
+  void number_density_pass() {
+    const std::size_t n = fluid_.size();
+    const auto& x = fluid_.x;
+    const auto& xw = walls_.x;
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      Real sigma = 0;
+      std::uint64_t np = 0;
+      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t, const VecD&, Real r2) {
+        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
+        ++np;
+      });
+      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t, const VecD&, Real r2) {
+        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
+        ++np;
+      });
+      pairs += np;
+      fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
+      fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+    }
+    pairs_ = pairs;
+  }
+
+  void state_from_density() {
+    const std::size_t n = fluid_.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
+      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+    }
+    pairs_ = 0;
+  }
+
+  void wall_pass() {
+    const std::size_t nw = walls_.size();
+    const auto& x = fluid_.x;
+    const VecD body = gravity_.at(time_);
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t w = 0; w < nw; ++w) {
+      typename WallAdami2012<D>::Accumulator acc;
+      fluid_cells_.for_each_neighbor(walls_.x[w], x, support_, [&](std::uint32_t f, const VecD& r_wf, Real r2) {
+        acc.add(kernel_.value(std::sqrt(r2)), fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
+        ++pairs;
+      });
+      walls_.p[w] = WallAdami2012<D>::pressure(acc, body, cfg_.background_pressure);
+      walls_.v_ghost[w] = walls_.no_slip[w] ? WallAdami2012<D>::ghost_velocity(acc, walls_.v_wall[w])
+                                            : walls_.v_wall[w];
+    }
+    pairs_ += pairs;
+  }
+
+  void force_pass() {
+    const std::size_t n = fluid_.size();
+    const bool continuity = cfg_.density == DensityMethod::Continuity;
+    const VecD body = gravity_.at(time_);
+    const auto& x = fluid_.x;
+    const auto& xw = walls_.x;
+    const VecD* v = fluid_.v.data();
+    const Real* p = fluid_.p.data();
+    const Real* vol = fluid_.vol.data();
+    const std::int32_t* ph = fluid_.phase.data();
+    const VecD* vw = walls_.v_wall.data();
+    const VecD* vg = walls_.v_ghost.data();
+    const Real* pw = walls_.p.data();
+    const Real* volw = walls_.vol.data();
+    const std::int32_t* noslip = walls_.no_slip.data();
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      VecD force{};
+      Real div = 0;
+      std::uint64_t np = 0;
+      const Real pi_ = p[i], vi = vol[i], mui = mu_[ph[i]];
+      const VecD ui = v[i];
+      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t j, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        const Real rr = std::sqrt(r2);
+        const Real dwdr = kernel_.derivative(rr);
+        const VecD grad = r * (dwdr / rr);
+        const VecD uij = ui - v[j];
+        force += PressureHuAdams2006::pair_force(pi_, vi, p[j], vol[j], grad);
+        force += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mui, mu_[ph[j]]),
+                                                vi, vol[j], rr * dwdr, r2, eta2_, uij);
+        if (continuity) div += ContinuityColagrossi2003::pair(uij, grad, vol[j]);
+        ++np;
+      });
+      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t w, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        const Real rr = std::sqrt(r2);
+        const Real dwdr = kernel_.derivative(rr);
+        const VecD grad = r * (dwdr / rr);
+        force += PressureHuAdams2006::pair_force(pi_, vi, pw[w], volw[w], grad);
+        if (noslip[w])
+          force += ViscousHuAdams2006::pair_force(mui, vi, volw[w], rr * dwdr, r2, eta2_, ui - vg[w]);
+        if (continuity) div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), grad, volw[w]);
+        ++np;
+      });
+      pairs += np;
+      fluid_.a[i] = force / fluid_.mass[i] + body;
+      fluid_.drho[i] = continuity ? fluid_.rho[i] * div : 0;
+    }
+    pairs_ += pairs;
+  }
+
+  Real compute_dt() {
+    const std::size_t n = fluid_.size();
+    Real vmax2 = 0, amax2 = 0;
+    #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
+    for (std::size_t i = 0; i < n; ++i) {
+      vmax2 = std::max(vmax2, norm2(fluid_.v[i]));
+      amax2 = std::max(amax2, norm2(fluid_.a[i]));
+    }
+    const Real h = kernel_.h;
+    Real dt = cfg_.cfl * h / (c_max_ + std::sqrt(vmax2));
+    limit_ = StepLimit::Acoustic;
+    if (nu_max_ > 0) {
+      const Real dv = cfg_.viscous_factor * h * h / nu_max_;
+      if (dv < dt) { dt = dv; limit_ = StepLimit::Viscous; }
+    }
+    if (amax2 > 0) {
+      const Real df = cfg_.force_factor * std::sqrt(h / std::sqrt(amax2));
+      if (df < dt) { dt = df; limit_ = StepLimit::BodyForce; }
+    }
+    if (cfg_.dt_max > 0 && cfg_.dt_max < dt) { dt = cfg_.dt_max; limit_ = StepLimit::Maximum; }
+    return dt;
+  }
+
+  [[noreturn]] void fail(std::size_t i, const std::string& quantity, Real value) const {
+    std::ostringstream os;
+    os << "unstable at step " << step_ << ", t = " << time_ << ": particle " << fluid_.id[i]
+       << " (phase '" << cfg_.phases[fluid_.phase[i]].name << "', at";
+    for (int d = 0; d < D; ++d) os << ' ' << fluid_.x[i][d];
+    os << "): " << quantity << " = " << value;
+    throw InstabilityError(os.str());
+  }
+
+  void check_stability() const {
+    const std::size_t n = fluid_.size();
+    const Real vlimit = c_max_;  // a velocity reaching the sound speed is a blow-up in WCSPH
+    std::size_t bad = n;
+    #pragma omp parallel for schedule(static) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Real dev = std::abs(fluid_.rho[i] / eos_[fluid_.phase[i]].rho0 - 1);
+      const Real v2 = norm2(fluid_.v[i]);
+      bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(fluid_.x[i]));
+      ok = ok && dev <= cfg_.max_density_deviation && v2 <= vlimit * vlimit;
+      if (!ok) bad = std::min(bad, i);
+    }
+    if (bad == n) {
+      if (dt_initial_ > 0 && dt_ < cfg_.dt_collapse_factor * dt_initial_) {
+        std::ostringstream os;
+        os << "unstable at step " << step_ << ", t = " << time_ << ": time step collapsed to " << dt_
+           << " (initial " << dt_initial_ << ")";
+        throw InstabilityError(os.str());
+      }
+      return;
+    }
+    const std::size_t i = bad;
+    if (!std::isfinite(norm2(fluid_.x[i]))) fail(i, "position (not finite)", norm2(fluid_.x[i]));
+    if (!std::isfinite(fluid_.rho[i])) fail(i, "density (not finite)", fluid_.rho[i]);
+    if (!std::isfinite(norm2(fluid_.v[i]))) fail(i, "velocity (not finite)", norm2(fluid_.v[i]));
+    const Real dev = std::abs(fluid_.rho[i] / eos_[fluid_.phase[i]].rho0 - 1);
+    if (dev > cfg_.max_density_deviation)
+      fail(i, "relative density deviation |rho/rho0 - 1| (limit " + std::to_string(cfg_.max_density_deviation) + ")", dev);
+    fail(i, "speed |u| (limit: sound speed " + std::to_string(vlimit) + ")", norm(fluid_.v[i]));
+  }
+
+  SimulationConfig cfg_;
+  Kernel kernel_;
+  Real support_, eta2_;
+  std::vector<TaitEos> eos_;
+  std::vector<Real> mu_;
+  Real c_max_ = 0, nu_max_ = 0;
+  Gravity<D> gravity_;
+  Box<D> box_{};
+  CellList<D> fluid_cells_, wall_cells_;
+  FluidSet<D> fluid_;
+  WallSet<D> walls_;
+  Real time_ = 0, dt_ = 0, dt_initial_ = 0;
+  long step_ = 0;
+  StepLimit limit_ = StepLimit::Acoustic;
+  std::uint64_t pairs_ = 0;
+};
+
+}  // namespace sphase

@@ -1,0 +1,39 @@
+#pragma once
+// Generalized wall boundary condition of Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057.
+// For a wall particle w with fluid neighbours f (eqs. 22 and 27 of that paper):
+//   p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,   r_wf = r_w − r_f,
+//   v̂_w = Σ_f v_f W_wf / Σ_f W_wf,   no-slip ghost velocity u_w = 2 v_wall − v̂_w.
+// The wall enters the pressure and viscous terms with its lattice volume V_w. Free-slip walls
+// exert no viscous stress. Units: p [Pa], ρ [kg/m³], r [m], g, a_w [m/s²], v [m/s].
+#include "sphase/core/types.hpp"
+
+namespace sphase {
+
+template <int D>
+struct WallAdami2012 {
+  /// Sums over the fluid neighbours of one wall particle.
+  struct Accumulator {
+    Real sum_w = 0, sum_pw = 0;
+    Vec<D> sum_rho_r_w{}, sum_vw{};
+
+    void add(Real w, Real p_f, Real rho_f, const Vec<D>& r_wf, const Vec<D>& v_f) {
+      sum_w += w;
+      sum_pw += p_f * w;
+      sum_rho_r_w += (rho_f * w) * r_wf;
+      sum_vw += w * v_f;
+    }
+  };
+
+  /// Wall pressure from the fluid, including the body force minus the wall's acceleration.
+  static Real pressure(const Accumulator& acc, const Vec<D>& body_minus_wall_accel, Real p_empty) {
+    if (acc.sum_w <= 0) return p_empty;
+    return (acc.sum_pw + dot(body_minus_wall_accel, acc.sum_rho_r_w)) / acc.sum_w;
+  }
+  /// Ghost velocity for the viscous term: 2 v_wall − v̂_w on no-slip walls.
+  static Vec<D> ghost_velocity(const Accumulator& acc, const Vec<D>& v_wall) {
+    if (acc.sum_w <= 0) return v_wall;
+    return 2.0 * v_wall - acc.sum_vw / acc.sum_w;
+  }
+};
+
+}  // namespace sphase

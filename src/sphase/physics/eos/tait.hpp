@@ -1,0 +1,25 @@
+#pragma once
+// Tait equation of state per phase, paper eq. (31), with one reference pressure shared by all
+// phases so that they are in balance at rest (Hu & Adams 2006):
+//   p = p0 [(ρ/ρ0)^γ − 1] + p_bg,   c = √(γ p0 / ρ0).
+// Units: ρ0 [kg/m³], p0, p_bg [Pa], γ [-].
+#include <cmath>
+
+#include "sphase/core/types.hpp"
+
+namespace sphase {
+
+struct TaitEos {
+  Real rho0;        // reference density of the phase [kg/m³]
+  Real gamma;       // polytropic exponent: 7 for liquids, 1.4 for a compressible gas [-]
+  Real p0;          // reference pressure p0 = ρ0 c² / γ, shared by all phases [Pa]
+  Real p_background;  // background pressure added to every phase [Pa]
+
+  Real pressure(Real rho) const { return p0 * (std::pow(rho / rho0, gamma) - 1) + p_background; }
+  /// Inverse of pressure(): the density at which the phase has pressure p.
+  Real density(Real p) const { return rho0 * std::pow((p - p_background) / p0 + 1, 1 / gamma); }
+  /// Sound speed at the reference density [m/s].
+  Real sound_speed() const { return std::sqrt(gamma * p0 / rho0); }
+};
+
+}  // namespace sphase

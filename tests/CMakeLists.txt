@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: every tests/unit/test_*.cpp goes into one executable.
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(sphase_unit_tests ${UNIT_SOURCES})
+target_link_libraries(sphase_unit_tests PRIVATE sphase_lib GTest::gtest_main sphase_warnings)
+gtest_discover_tests(sphase_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(unit/io)
+add_subdirectory(validation)
