@@ -51,9 +51,11 @@ run_example() {  # $1 = output dir, rest = extra args
 mkdir -p "$WORK/warmup" "$WORK/timed"
 echo "[pysph] warm-up/compile run (cache: $CACHE_HOME) ..." >&2
 run_example "$WORK/warmup" --max-steps 2 --tf 1
-echo "[pysph] timed run: --tf $TF, OMP_NUM_THREADS=$OMP_NUM_THREADS ..." >&2
+echo "[pysph] timed run: --tf $TF, OMP_NUM_THREADS=$OMP_NUM_THREADS, loadavg before: $(cut -d' ' -f1-3 /proc/loadavg) ..." >&2
 # pfreq large: only the initial and the final dumps are written
 run_example "$WORK/timed" --tf "$TF" --pfreq 100000000
+# a 1-min load average well above OMP_NUM_THREADS means other work shared the cores
+echo "[pysph] loadavg after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 
 "$PY" - "$WORK/timed" "$OMP_NUM_THREADS" <<'EOF'
 import glob, os, re, sys

@@ -31,7 +31,7 @@ def main():
     for ax, q in zip(axes[:, 0], qs):
         if ref is not None and q in ref and ref[q].dtype.kind == "f":
             m = np.isfinite(ref["t"]) & np.isfinite(ref[q])
-            ax.plot(ref["t"][m], ref[q][m], "k--", lw=1.2, label="reference")
+            ax.plot(ref["t"][m], ref[q][m], "k--", lw=1.2, label="reference", zorder=3)
         m = np.isfinite(s["t"]) & np.isfinite(s[q])
         ax.plot(s["t"][m], s[q][m], "-", color="C0", lw=1.5, label="sphase")
         ax.set_ylabel(q)

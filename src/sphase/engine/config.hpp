@@ -58,6 +58,8 @@ struct SimulationConfig {
   Real cfl = 0.25, viscous_factor = 0.125, force_factor = 0.25;
   Real dt_max = 0;                 // 0: no limit [s]
   long max_steps = 0;              // 0: no limit
+  Real damping_until = 0;          // settling: add −damping_rate·u to the acceleration while t < this [s]
+  Real damping_rate = 0;           // [1/s]
 
   Real output_interval = 0.1;      // [s]
   std::vector<std::string> output_fields{"velocity", "pressure", "density", "phase"};

@@ -33,13 +33,19 @@ class WcsphSolver {
  public:
   using VecD = Vec<D>;
 
+  /// Fills the domain from the case's regions and walls.
   explicit WcsphSolver(const SimulationConfig& cfg)
+      : WcsphSolver(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg)) {}
+
+  /// Uses the given particles (hand-placed particles in tests, or custom geometry).
+  WcsphSolver(const SimulationConfig& cfg, const cases::FluidLattice<D>& fluid,
+              const cases::WallLattice<D>& walls)
       : cfg_(cfg), kernel_(cfg.h_over_dx * cfg.dx), support_(cfg.support()),
         eta2_(1e-4 * kernel_.h * kernel_.h) {
     SPHASE_REQUIRE(cfg.dim == D, "internal: dimension mismatch");
     setup_phases();
     setup_box();
-    build_particles();
+    build_particles(fluid, walls);
     evaluate();
     dt_ = compute_dt();
     dt_initial_ = dt_;
@@ -146,31 +152,50 @@ class WcsphSolver {
     wall_cells_.configure(box_, support_, margin);
   }
 
-  void build_particles() {
-    const auto lattice = cases::fill_fluid<D>(cfg_);
+  /// Number density Σ_b W_ab of a particle inside a full lattice of spacing dx.
+  Real lattice_number_density() const {
+    const int n = static_cast<int>(std::ceil(support_ / cfg_.dx));
+    Real sigma = 0;
+    std::array<int, D> i;
+    i.fill(-n);
+    while (true) {
+      Real r2 = 0;
+      for (int d = 0; d < D; ++d) r2 += (i[d] * cfg_.dx) * (i[d] * cfg_.dx);
+      sigma += kernel_.value(std::sqrt(r2));
+      int d = 0;
+      while (d < D && ++i[d] > n) i[d++] = -n;
+      if (d == D) break;
+    }
+    return sigma;
+  }
+
+  void build_particles(const cases::FluidLattice<D>& lattice, const cases::WallLattice<D>& wl) {
     SPHASE_REQUIRE(!lattice.x.empty(), "the case's regions place no fluid particle in the domain");
     const Real lattice_volume = std::pow(cfg_.dx, D);
+    // With number-density summation the mass is chosen so that the undisturbed lattice has
+    // exactly the reference density (m = ρ0 / Σ_b W_ab); with the continuity form m = ρ0 dx^D.
+    const Real volume = cfg_.density == DensityMethod::Summation ? 1 / lattice_number_density() : lattice_volume;
     fluid_.resize(lattice.x.size());
     for (std::size_t i = 0; i < lattice.x.size(); ++i) {
       const int ph = lattice.phase[i];
+      SPHASE_REQUIRE(ph >= 0 && ph < static_cast<int>(cfg_.phases.size()), "internal: bad phase index " << ph);
       fluid_.x[i] = lattice.x[i];
       fluid_.v[i] = VecD{};
       fluid_.a[i] = VecD{};
       fluid_.phase[i] = ph;
-      fluid_.mass[i] = cfg_.phases[ph].density * lattice_volume;
+      fluid_.mass[i] = cfg_.phases[ph].density * volume;
       fluid_.rho[i] = cfg_.phases[ph].density;
       fluid_.drho[i] = 0;
-      fluid_.vol[i] = lattice_volume;
+      fluid_.vol[i] = volume;
       fluid_.p[i] = eos_[ph].pressure(fluid_.rho[i]);
       fluid_.id[i] = static_cast<std::int64_t>(i);
     }
-    const auto wl = cases::fill_walls<D>(cfg_);
     walls_.resize(wl.x.size());
     for (std::size_t i = 0; i < wl.x.size(); ++i) {
       walls_.x[i] = wl.x[i];
       walls_.v_wall[i] = VecD{};
       walls_.v_ghost[i] = VecD{};
-      walls_.vol[i] = lattice_volume;
+      walls_.vol[i] = volume;
       walls_.p[i] = cfg_.background_pressure;
       walls_.no_slip[i] = wl.no_slip[i];
       walls_.id[i] = static_cast<std::int64_t>(i);
@@ -256,6 +281,7 @@ class WcsphSolver {
     const std::size_t n = fluid_.size();
     const bool continuity = cfg_.density == DensityMethod::Continuity;
     const VecD body = gravity_.at(time_);
+    const Real damping = time_ < cfg_.damping_until ? cfg_.damping_rate : 0;  // settling only
     const auto& x = fluid_.x;
     const auto& xw = walls_.x;
     const VecD* v = fluid_.v.data();
@@ -299,7 +325,7 @@ class WcsphSolver {
         ++np;
       });
       pairs += np;
-      fluid_.a[i] = force / fluid_.mass[i] + body;
+      fluid_.a[i] = force / fluid_.mass[i] + body - damping * ui;
       fluid_.drho[i] = continuity ? fluid_.rho[i] * div : 0;
     }
     pairs_ += pairs;

@@ -149,6 +149,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.force_factor = time.real("force_factor", 0.25, {0.0, 1.0, true, false});
   c.dt_max = time.real("max_dt", 0.0, Range::non_negative());
   c.max_steps = static_cast<long>(time.integer("max_steps", 0, Range::non_negative()));
+  c.damping_until = time.real("damping_until", 0.0, Range::non_negative());
+  c.damping_rate = time.real("damping_rate", 0.0, Range::non_negative());
 
   // Output.
   if (auto out = root.optional_table("output")) {

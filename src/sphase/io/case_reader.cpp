@@ -40,6 +40,8 @@ struct DocumentState {
   std::vector<std::string> override_texts;
   std::deque<TableEntry> tables;  // deque: references stay valid when entries are added
   std::unordered_map<const toml::table*, std::size_t> index;
+  // Order in which keys were first written into each resolved table (toml::table is sorted).
+  std::unordered_map<const toml::table*, std::vector<std::string>> resolved_order;
   bool reading_started = false;
 };
 
@@ -73,7 +75,7 @@ std::string quote(std::string_view s, std::size_t max_len = 80) {
   std::string out = "\"";
   std::size_t n = 0;
   for (char c : s) {
-    if (++n > max_len) {
+    if (n++ >= max_len) {
       out += "...";
       break;
     }
@@ -84,7 +86,7 @@ std::string quote(std::string_view s, std::size_t max_len = 80) {
       case '\t': out += "\\t"; break;
       case '\r': out += "\\r"; break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           char buf[8];
           std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
           out += buf;
@@ -231,18 +233,31 @@ std::string element_loc(const DocumentState& s, const TableEntry& e, std::string
   key_error(key_loc(s, e, key), join(e.path, key), "expected " + expected + ", got " + describe_node(n));
 }
 
+/// "case.toml: [time] (line 3)", "case.toml" for the top level, "--set a.b=1: [a]".
+std::string table_where(const DocumentState& s, const TableEntry& e) {
+  const detail::Override* o = e.path.empty() ? nullptr : find_override(s, e.path);
+  if (o) return o->text + ": " + label(e.path);
+  if (e.path.empty()) return s.source_name;
+  if (has_line(e.node->source()))
+    return s.source_name + ": " + label(e.path) + " (line " + std::to_string(e.node->source().begin.line) + ")";
+  return s.source_name + ": " + label(e.path);
+}
+
+/// "region[2].shape" -> "region.shape" (the form used in [table] headers).
+std::string without_indices(std::string_view path) {
+  std::string out;
+  bool in_index = false;
+  for (char c : path) {
+    if (c == '[') in_index = true;
+    if (!in_index) out += c;
+    if (c == ']') in_index = false;
+  }
+  return out;
+}
+
 [[noreturn]] void missing_key(const DocumentState& s, const TableEntry& e, std::string_view key,
                               const std::string& what) {
-  std::string where;
-  const detail::Override* o = e.path.empty() ? nullptr : find_override(s, e.path);
-  if (o)
-    where = o->text + ": " + label(e.path);
-  else if (e.path.empty())
-    where = s.source_name;
-  else if (has_line(e.node->source()))
-    where = s.source_name + ": " + label(e.path) + " (line " + std::to_string(e.node->source().begin.line) + ")";
-  else
-    where = s.source_name + ": " + label(e.path);
+  const std::string where = table_where(s, e);
   std::string add = e.path.empty() ? "at the top level, before any [table] header" : "to " + label(e.path);
   throw Error(where + ": missing required key '" + join(e.path, key) + "' (" + what + "); add '" +
               key_display(key) + " = ...' " + add);
@@ -302,9 +317,16 @@ std::size_t child_entry(DocumentState& s, std::size_t parent_id, toml::table* no
   return s.tables.size() - 1;
 }
 
-toml::table* resolved_subtable(toml::table& parent, std::string_view key) {
+/// Writes a value into a resolved table, remembering the order keys were first written.
+template <class V>
+void put(DocumentState& s, toml::table& t, std::string_view key, V&& value) {
+  if (!t.contains(key)) s.resolved_order[&t].emplace_back(key);
+  t.insert_or_assign(std::string(key), std::forward<V>(value));
+}
+
+toml::table* resolved_subtable(DocumentState& s, toml::table& parent, std::string_view key) {
   if (auto* t = parent.get_as<toml::table>(key)) return t;
-  parent.insert_or_assign(std::string(key), toml::table{});
+  put(s, parent, key, toml::table{});
   return parent.get_as<toml::table>(key);
 }
 
@@ -397,8 +419,9 @@ std::vector<KeyPart> parse_key_path(std::string_view s, std::size_t& pos, const 
       while (pos < s.size() && is_bare_key(s.substr(pos, 1))) ++pos;
       part.key = std::string(s.substr(start, pos - start));
       if (part.key.empty()) {
-        if (pos >= s.size() || s[pos] == '=')
-          throw bad(parts.empty() ? "the key is missing" : "a key name is missing after '.'");
+        if (pos >= s.size() || s[pos] == '=' || s[pos] == '.')
+          throw bad(parts.empty() && (pos >= s.size() || s[pos] == '=') ? "the key is missing"
+                                                                          : "a key name is missing before or after a '.'");
         throw bad(std::string("unexpected character '") + s[pos] + "' in the key (keys are made of "
                   "letters, digits, '_' and '-', or are \"quoted\")");
       }
@@ -667,12 +690,80 @@ void CaseDocument::check_all_used() const {
   throw Error(msg);
 }
 
+namespace {
+
+bool is_nonempty_table_array(const toml::node& n) {
+  const auto* a = n.as_array();
+  return a && !a->empty() && a->is_array_of_tables();
+}
+
+/// Keys of a resolved table in the order they were written (then any others, sorted).
+std::vector<std::string> ordered_keys(const DocumentState& s, const toml::table& t) {
+  std::vector<std::string> keys;
+  if (auto it = s.resolved_order.find(&t); it != s.resolved_order.end())
+    for (const auto& k : it->second)
+      if (t.contains(k) && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  for (auto&& [k, v] : t)
+    if (std::find(keys.begin(), keys.end(), k.str()) == keys.end()) keys.emplace_back(k.str());
+  return keys;
+}
+
+/// A TOML value in a readable, exactly round-tripping form (shortest float representation).
+std::string toml_value_text(const toml::node& v) {
+  if (const auto* f = v.as_floating_point()) {
+    std::string t = fmt_num(f->get());
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // "2" -> "2.0"; nan/inf as is
+    return t;
+  }
+  if (const auto* i = v.as_integer()) return std::to_string(i->get());
+  if (const auto* b = v.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* str = v.as_string()) return quote(str->get(), std::string::npos);
+  if (const auto* a = v.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + toml_value_text(*a->get(i));
+    return out + "]";
+  }
+  std::ostringstream os;
+  os << toml::toml_formatter{v};
+  return os.str();
+}
+
+void print_resolved(std::ostream& os, const DocumentState& s, const toml::table& t, const std::string& path) {
+  const auto keys = ordered_keys(s, t);
+  for (const auto& k : keys) {
+    const toml::node& v = *t.get(k);
+    if (v.is_table() || is_nonempty_table_array(v)) continue;
+    os << key_display(k) << " = " << toml_value_text(v) << "\n";
+  }
+  for (const auto& k : keys) {
+    const toml::node& v = *t.get(k);
+    const std::string sub = join(path, k);
+    if (const auto* tab = v.as_table()) {
+      // A table holding only sub-tables needs no header of its own.
+      const bool only_subtables =
+          !tab->empty() && std::all_of(tab->begin(), tab->end(), [](auto&& kv) {
+            return kv.second.is_table() || is_nonempty_table_array(kv.second);
+          });
+      if (!only_subtables) os << "\n[" << sub << "]\n";
+      print_resolved(os, s, *tab, sub);
+    } else if (is_nonempty_table_array(v)) {
+      for (const auto& el : *v.as_array()) {
+        os << "\n[[" << sub << "]]\n";
+        print_resolved(os, s, *el.as_table(), sub);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 std::string CaseDocument::resolved_toml() const {
   std::ostringstream os;
   os << "# Parameters used by this run, with defaults filled in.\n";
   os << "# Case file: " << state_->source_name << "\n";
   for (const auto& o : state_->override_texts) os << "# Override: " << o << "\n";
-  os << "\n" << toml::toml_formatter{state_->resolved} << "\n";
+  os << "\n";
+  print_resolved(os, *state_, state_->resolved, "");
   return os.str();
 }
 
@@ -718,7 +809,7 @@ double Table::real(std::string_view key, std::optional<double> default_value, Ra
     v = *num;
     if (auto err = check_number(v, range); !err.empty()) key_error(key_loc(s, e, key), join(e.path, key), err);
   }
-  e.resolved->insert_or_assign(std::string(key), v);
+  put(s, *e.resolved, key, v);
   return v;
 }
 
@@ -738,7 +829,7 @@ std::int64_t Table::integer(std::string_view key, std::optional<std::int64_t> de
       key_error(key_loc(s, e, key), join(e.path, key),
                 "must be " + range.describe() + " (got " + std::to_string(v) + ")");
   }
-  e.resolved->insert_or_assign(std::string(key), v);
+  put(s, *e.resolved, key, v);
   return v;
 }
 
@@ -755,7 +846,7 @@ bool Table::boolean(std::string_view key, std::optional<bool> default_value) {
     if (!b) type_error(s, e, key, *n, "true or false");
     v = b->get();
   }
-  e.resolved->insert_or_assign(std::string(key), v);
+  put(s, *e.resolved, key, v);
   return v;
 }
 
@@ -772,7 +863,7 @@ std::string Table::string(std::string_view key, std::optional<std::string> defau
     if (!str) type_error(s, e, key, *n, "a string in quotes");
     v = str->get();
   }
-  e.resolved->insert_or_assign(std::string(key), v);
+  put(s, *e.resolved, key, v);
   return v;
 }
 
@@ -792,7 +883,7 @@ std::string Table::choice(std::string_view key, const std::vector<std::string>& 
     if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
       key_error(key_loc(s, e, key), join(e.path, key), not_allowed(v, allowed));
   }
-  e.resolved->insert_or_assign(std::string(key), v);
+  put(s, *e.resolved, key, v);
   return v;
 }
 
@@ -827,7 +918,7 @@ std::vector<double> Table::reals(std::string_view key, std::optional<std::size_t
   }
   toml::array out;
   for (double d : v) out.push_back(d);
-  e.resolved->insert_or_assign(std::string(key), std::move(out));
+  put(s, *e.resolved, key, std::move(out));
   return v;
 }
 
@@ -860,7 +951,7 @@ std::vector<std::string> Table::strings(std::string_view key, std::optional<std:
   }
   toml::array out;
   for (const auto& str : v) out.push_back(str);
-  e.resolved->insert_or_assign(std::string(key), std::move(out));
+  put(s, *e.resolved, key, std::move(out));
   return v;
 }
 
@@ -871,7 +962,7 @@ std::optional<Table> Table::optional_table(std::string_view key) {
   if (!n) return std::nullopt;
   auto* t = const_cast<toml::node*>(n)->as_table();
   if (!t) type_error(s, e, key, *n, "a table");
-  toml::table* res = resolved_subtable(*e.resolved, key);
+  toml::table* res = resolved_subtable(s, *e.resolved, key);
   std::size_t id = child_entry(s, id_, t, res, join(e.path, key));
   return Table(state_, id);
 }
@@ -881,8 +972,9 @@ Table Table::table(std::string_view key) {
   const DocumentState& s = *state_;
   const TableEntry& e = s.tables[id_];
   const std::string full = join(e.path, key);
-  std::string where = e.path.empty() ? s.source_name : table_loc(s, e) + ": " + label(e.path);
-  throw Error(where + ": missing required table [" + full + "]; add a [" + full + "] section to the case file");
+  const std::string header = without_indices(full);
+  throw Error(table_where(s, e) + ": missing required table [" + full + "]; add a [" + header + "] section" +
+              (header != full ? " below the [[...]] entry it belongs to" : " to the case file"));
 }
 
 std::vector<Table> Table::array_of_tables(std::string_view key) {
@@ -901,9 +993,12 @@ std::vector<Table> Table::array_of_tables(std::string_view key) {
   }
   toml::array* res = e.resolved->get_as<toml::array>(key);
   if (!res || res->size() != arr->size() || !res->is_array_of_tables()) {
+    if (res)
+      for (auto& el : *res)
+        if (auto* t = el.as_table()) s.resolved_order.erase(t);
     toml::array fresh;
     for (std::size_t i = 0; i < arr->size(); ++i) fresh.push_back(toml::table{});
-    e.resolved->insert_or_assign(std::string(key), std::move(fresh));
+    put(s, *e.resolved, key, std::move(fresh));
     res = e.resolved->get_as<toml::array>(key);
   }
   const std::string base = join(e.path, key);

@@ -1,8 +1,363 @@
 #include "sphase/validation/validations.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <numeric>
+
+#include "sphase/diagnostics/interface_contour.hpp"
+#include "sphase/engine/dispatch.hpp"
+#include "sphase/engine/runner.hpp"
+#include "sphase/io/atomic_file.hpp"
+#include "sphase/io/case_config.hpp"
+#include "sphase/validation/check.hpp"
 
 namespace sphase::validation {
-int list() { return 0; }
-int run(const std::string&, const std::filesystem::path&, const std::vector<std::string>&) { return 1; }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Context {
+  std::string name;
+  fs::path output;
+  std::vector<std::string> sets;
+};
+
+using Body = std::function<std::vector<Check>(Context&)>;
+
+struct Validation {
+  std::string name, description;
+  Body body;
+};
+
+io::LoadedCase load(const std::string& case_name, const Context& ctx) {
+  return io::load_case(io::resolve_case(case_name), ctx.sets);
+}
+
+void write_csv(const fs::path& file, const std::string& header, const std::vector<std::vector<double>>& rows) {
+  io::write_file_atomic(file, [&](std::ostream& os) {
+    os << header << '\n';
+    char buf[64];
+    for (const auto& r : rows) {
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%.10g", r[k]);
+        os << (k ? "," : "") << buf;
+      }
+      os << '\n';
+    }
+  });
+}
+
+void write_meta(const fs::path& dir, const std::string& stem, const std::map<std::string, std::string>& kv) {
+  io::write_file_atomic(dir / (stem + "_meta.csv"), [&](std::ostream& os) {
+    os << "key,value\n";
+    for (const auto& [k, v] : kv) os << k << ",\"" << v << "\"\n";
+  });
+}
+
+void plot(const std::string& script, const fs::path& dir) {
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / (script + ".py");
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + dir.string() + "\"";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else
+    std::printf("sphase: plot written to %s\n", (dir / (script + ".png")).string().c_str());
+}
+
+template <int D, class K>
+RunResult run_solver(WcsphSolver<D, K>& s, const Context& ctx, const io::LoadedCase& lc,
+                     const typename Runner<D, K>::Observer& obs = {}) {
+  RunOptions opt{ctx.output, false, true, lc.resolved_toml};
+  Runner<D, K> runner(s, opt);
+  return runner.run(obs);
+}
+
+// Rows of particles binned by their vertical coordinate: mean of (coordinate, value) per bin.
+template <int D>
+std::vector<std::pair<double, double>> binned(const FluidSet<D>& f, int axis, double lo, double width, int nbins,
+                                              const std::function<bool(std::size_t)>& use,
+                                              const std::function<double(std::size_t)>& value) {
+  std::vector<double> sy(nbins, 0), sv(nbins, 0), n(nbins, 0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!use(i)) continue;
+    const int b = static_cast<int>(std::floor((f.x[i][axis] - lo) / width));
+    if (b < 0 || b >= nbins) continue;
+    sy[b] += f.x[i][axis];
+    sv[b] += value(i);
+    n[b] += 1;
+  }
+  std::vector<std::pair<double, double>> out;
+  for (int b = 0; b < nbins; ++b)
+    if (n[b] > 0) out.emplace_back(sy[b] / n[b], sv[b] / n[b]);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Hydrostatic tanks.
+// Pressure profile: particles binned in rows of height dx; the mean pressure of each row is
+// compared with the hydrostatic p_ref(y) = p_top + ρ0 |g| (y_top − y), where y_top is the free
+// surface (a) or the interface (b) and p_top the measured pressure there (0 for (a), the mean gas
+// pressure for (b)). Rows closer than 3h to the surface/interface are excluded (kernel truncation).
+// Error of a row: |p − p_ref| / (ρ0 |g| (y_top − y)); the check is the largest over the rows.
+template <int D, class K>
+std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_phase) {
+  const SimulationConfig& cfg = lc.config;
+  WcsphSolver<D, K> s(cfg);
+  const std::size_t n = s.fluid().size();
+  std::vector<double> max_speed_series;
+  RunResult r = run_solver(s, ctx, lc, [&](const WcsphSolver<D, K>& sv) {
+    double vmax = 0;
+    for (std::size_t i = 0; i < sv.fluid().size(); ++i) vmax = std::max(vmax, norm(sv.fluid().v[i]));
+    max_speed_series.push_back(vmax);
+  });
+  (void)r;
+  const auto& f = s.fluid();
+  const int up = D - 1;
+  const double g = std::abs(cfg.gravity[up]);
+  const double width = cfg.domain_max[0] - cfg.domain_min[0];
+  const double depth_y = D == 3 ? cfg.domain_max[1] - cfg.domain_min[1] : 1.0;
+  const double rho_l = cfg.phases[0].density;
+  // Surface / interface height from the liquid's volume: Σ V_liquid / (horizontal area).
+  double vol_l = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (f.phase[i] == 0) vol_l += f.vol[i];
+  const double y_top = cfg.domain_min[up] + vol_l / (width * depth_y);
+  double p_top = 0;
+  if (two_phase) {
+    double sp = 0, cnt = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (f.phase[i] == 1 && f.x[i][up] > y_top + 3 * s.kernel().h) { sp += f.p[i]; cnt += 1; }
+    p_top = sp / cnt;
+  } else {
+    p_top = cfg.background_pressure;
+  }
+  const double exclude = 3 * s.kernel().h;
+  const int nb = static_cast<int>(std::ceil((y_top - cfg.domain_min[up]) / cfg.dx));
+  const auto rows = binned<D>(f, up, cfg.domain_min[up], cfg.dx, nb,
+                              [&](std::size_t i) { return f.phase[i] == 0; },
+                              [&](std::size_t i) { return f.p[i]; });
+  double worst = 0;
+  std::vector<std::vector<double>> prof;
+  for (const auto& [y, p] : rows) {
+    const double head = rho_l * g * (y_top - y);
+    prof.push_back({y, p, p_top + head});
+    if (y_top - y < exclude) continue;
+    worst = std::max(worst, std::abs(p - p_top - head) / head);
+  }
+  write_csv(ctx.output / "profile.csv", "coord,measured,reference", prof);
+  write_meta(ctx.output, "profile", {{"title", cfg.name + ": pressure at t=" + std::to_string(s.time())},
+                                     {"xlabel", "height y"}, {"ylabel", "pressure p"}});
+  plot("profile", ctx.output);
+
+  // Escapes: fluid outside the tank's walls (open sides excluded).
+  long escaped = 0, crossed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      const bool lo_wall = cfg.boundary[d][0] != BoundaryKind::Open, hi_wall = cfg.boundary[d][1] != BoundaryKind::Open;
+      if ((lo_wall && f.x[i][d] < cfg.domain_min[d]) || (hi_wall && f.x[i][d] > cfg.domain_max[d])) { ++escaped; break; }
+    }
+    // Interface crossing: a liquid particle more than one spacing above the interface or a gas
+    // particle more than one spacing below it.
+    if (two_phase && ((f.phase[i] == 0 && f.x[i][up] > y_top + cfg.dx) || (f.phase[i] == 1 && f.x[i][up] < y_top - cfg.dx)))
+      ++crossed;
+  }
+  const double u_scale = std::sqrt(g * (y_top - cfg.domain_min[up]));
+  std::vector<Check> checks{
+      {"max_row_pressure_error_rel_hydrostatic", worst, 0.0, 0.01, false},
+      {"final_max_speed_over_sqrt_gH", max_speed_series.back() / u_scale, 0.0, 0.01, false},
+      {"particles_outside_tank", double(escaped), 0.0, 0.0, false},
+  };
+  if (two_phase) checks.push_back({"particles_across_interface", double(crossed), 0.0, 0.0, false});
+  return checks;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Poiseuille flow. u(y, t) = g/(2ν) y (L − y)
+//   − Σ_n 4 g L² / (ν π³ (2n+1)³) sin(π y (2n+1)/L) exp(−(2n+1)² π² ν t / L²)  (Morris et al. 1997).
+double poiseuille_exact(double y, double t, double g, double nu, double L) {
+  double u = g / (2 * nu) * y * (L - y);
+  for (int n = 0; n < 200; ++n) {
+    const double k = 2 * n + 1;
+    u -= 4 * g * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(pi * y * k / L) * std::exp(-k * k * pi * pi * nu * t / (L * L));
+  }
+  return u;
+}
+
+template <int D, class K>
+std::vector<Check> poiseuille(Context& ctx, const io::LoadedCase& lc) {
+  const SimulationConfig& cfg = lc.config;
+  const double L = cfg.domain_max[1] - cfg.domain_min[1];
+  const double g = cfg.gravity[0];
+  const double nu = cfg.phases[0].viscosity / cfg.phases[0].density;
+  const double umax = g * L * L / (8 * nu);
+  const double tau = L * L / (pi * pi * nu);           // slowest decay time of the transient
+  const double t_early = 0.25 * tau;
+  WcsphSolver<D, K> s(cfg);
+  const int nb = static_cast<int>(std::lround(L / cfg.dx));
+  std::vector<std::vector<double>> prof;
+  double err_early = -1, t_early_seen = 0;
+  auto profile_error = [&](const WcsphSolver<D, K>& sv, double t, const std::string& label_time) {
+    const auto rows = binned<D>(sv.fluid(), 1, cfg.domain_min[1], cfg.dx, nb, [](std::size_t) { return true; },
+                                [&](std::size_t i) { return sv.fluid().v[i][0]; });
+    double worst = 0;
+    for (const auto& [y, u] : rows) {
+      const double ue = poiseuille_exact(y - cfg.domain_min[1], t, g, nu, L);
+      worst = std::max(worst, std::abs(u - ue) / umax);
+      prof.push_back({y, u, ue, std::stod(label_time)});
+    }
+    return worst;
+  };
+  run_solver(s, ctx, lc, [&](const WcsphSolver<D, K>& sv) {
+    if (err_early < 0 && sv.time() >= t_early - 1e-12) {
+      t_early_seen = sv.time();
+      err_early = profile_error(sv, sv.time(), std::to_string(sv.time()));
+    }
+  });
+  const double err_final = profile_error(s, s.time(), std::to_string(s.time()));
+  io::write_file_atomic(ctx.output / "profile.csv", [&](std::ostream& os) {
+    os << "coord,measured,reference,label\n";
+    for (const auto& r : prof) os << r[0] << ',' << r[1] << ',' << r[2] << ",t=" << r[3] << '\n';
+  });
+  write_meta(ctx.output, "profile", {{"title", cfg.name + ": velocity profile"},
+                                     {"xlabel", "y"}, {"ylabel", "u_x"}});
+  plot("profile", ctx.output);
+  std::printf("%s: transient profile compared at t=%.4g (0.25 of the decay time %.4g), steady at t=%.4g (%.1f decay times)\n",
+              ctx.name.c_str(), t_early_seen, tau, s.time(), s.time() / tau);
+  return {{"max_profile_error_over_umax_steady", err_final, 0.0, 0.01, false},
+          {"max_profile_error_over_umax_transient", err_early, 0.0, 0.01, false}};
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Rayleigh–Taylor: mass, and the colour-0.5 contour against Grenier et al. (2009).
+std::vector<Vec<2>> read_reference_contour(int t) {
+  const fs::path file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" /
+                        ("grenier2009_rt_interface_t" + std::to_string(t) + ".csv");
+  std::ifstream in(file);
+  SPHASE_REQUIRE(in, "cannot read reference " << file.string());
+  std::vector<Vec<2>> pts;
+  std::string line;
+  while (std::getline(in, line)) {
+    double x, y;
+    if (std::sscanf(line.c_str(), "%lf,%lf", &x, &y) == 2) pts.push_back(Vec<2>{{x, y}});
+  }
+  return pts;
+}
+
+template <int D, class K>
+std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
+  if constexpr (D != 2) {
+    throw Error("the Rayleigh-Taylor validation is 2-D");
+  } else {
+    const SimulationConfig& cfg = lc.config;
+    WcsphSolver<2, K> s(cfg);
+    double mass0 = 0;
+    for (double m : s.fluid().mass) mass0 += m;
+    const int heavy = 1;
+    std::map<int, std::pair<double, double>> dist;  // t -> (mean, max) in dx
+    run_solver(s, ctx, lc, [&](const WcsphSolver<2, K>& sv) {
+      const int t = static_cast<int>(std::lround(sv.time()));
+      if (std::abs(sv.time() - t) > 1e-9 || (t != 1 && t != 3 && t != 5)) return;
+      const auto segs = colour_contour(sv.fluid(), sv.fluid_cells(), sv.kernel(), heavy, sv.box(), 0.5 * cfg.dx);
+      const auto ref = read_reference_contour(t);
+      double sum = 0, mx = 0;
+      for (const auto& p : ref) {
+        const double d = distance_to_segments(p, segs) / cfg.dx;
+        sum += d;
+        mx = std::max(mx, d);
+      }
+      dist[t] = {sum / ref.size(), mx};
+      std::vector<std::vector<double>> parts, cont;
+      for (std::size_t i = 0; i < sv.fluid().size(); ++i)
+        parts.push_back({sv.fluid().x[i][0], sv.fluid().x[i][1], double(sv.fluid().phase[i])});
+      for (const auto& sg : segs) cont.push_back({sg.a[0], sg.a[1], sg.b[0], sg.b[1]});
+      write_csv(ctx.output / ("particles_t" + std::to_string(t) + ".csv"), "x,y,phase", parts);
+      write_csv(ctx.output / ("contour_t" + std::to_string(t) + ".csv"), "x0,y0,x1,y1", cont);
+    });
+    double mass1 = 0;
+    for (double m : s.fluid().mass) mass1 += m;
+    std::vector<std::vector<double>> metrics;
+    for (const auto& [t, d] : dist) metrics.push_back({double(t), d.first, d.second});
+    write_csv(ctx.output / "metrics.csv", "time,mean_distance_dx,max_distance_dx", metrics);
+    plot("rayleigh_taylor", ctx.output);
+    std::vector<Check> checks{{"relative_mass_change", std::abs(mass1 - mass0) / mass0, 0.0, 1e-14, false}};
+    // Distances from the reference contour to ours, in particle spacings. Tolerances: the mean
+    // within 2 spacings at t = 1 and 3 (shape captured), within 4 at t = 5 (rolled-up tails).
+    for (const auto& [t, d] : dist) {
+      const double tol_mean = t == 5 ? 4.0 : 2.0;
+      checks.push_back({"interface_mean_distance_dx_t" + std::to_string(t), d.first, 0.0, tol_mean, false});
+      checks.push_back({"interface_max_distance_dx_t" + std::to_string(t), d.second, 0.0, 5 * tol_mean, false});
+    }
+    if (dist.size() != 3) checks.push_back({"snapshots_t1_t3_t5", double(dist.size()), 3.0, 0.0, false});
+    return checks;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. 3-D smoke: a few steps run, stay finite and conserve mass.
+template <int D, class K>
+std::vector<Check> smoke(Context& ctx, const io::LoadedCase& lc) {
+  WcsphSolver<D, K> s(lc.config);
+  double m0 = 0;
+  for (double m : s.fluid().mass) m0 += m;
+  const RunResult r = run_solver(s, ctx, lc);
+  double m1 = 0;
+  Vec<D> mom{};
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) { m1 += s.fluid().mass[i]; mom += s.fluid().mass[i] * s.fluid().v[i]; }
+  std::printf("%s: %zu fluid + %zu wall particles, %ld steps, %.3g fluid particle-steps/s\n", ctx.name.c_str(),
+              r.fluid_particles, r.wall_particles, r.steps, r.particle_steps_per_second);
+  return {{"reached_end_time", s.time(), lc.config.t_end, 1e-9, true},
+          {"relative_mass_change", std::abs(m1 - m0) / m0, 0.0, 1e-14, false},
+          {"steps_run_at_least_10", double(r.steps >= 10), 1.0, 0.0, false}};
+}
+
+template <class F>
+Body dispatch_case(std::string case_name, F f) {
+  return [case_name, f](Context& ctx) {
+    const auto lc = load(case_name, ctx);
+    return dispatch(lc.config, [&]<int D, class K>() { return f.template operator()<D, K>(ctx, lc); });
+  };
+}
+
+const std::vector<Validation>& registry() {
+  static const std::vector<Validation> all{
+      {"hydrostatic_free_surface", "liquid tank with a free surface (continuity density): pressure within 1 % of hydrostatic",
+       dispatch_case("hydrostatic_free_surface", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return hydrostatic<D, K>(c, lc, false); })},
+      {"hydrostatic_gas_liquid", "closed tank, liquid under gas at density ratio 1000 (summation, gas gamma 1.4)",
+       dispatch_case("hydrostatic_gas_liquid", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return hydrostatic<D, K>(c, lc, true); })},
+      {"poiseuille_re0.1", "Poiseuille flow at Re=0.1: profile within 1 % of the analytic transient and steady solutions",
+       dispatch_case("poiseuille_re0.1", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return poiseuille<D, K>(c, lc); })},
+      {"poiseuille_re10", "Poiseuille flow at Re=10: profile within 1 % of the analytic transient and steady solutions",
+       dispatch_case("poiseuille_re10", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return poiseuille<D, K>(c, lc); })},
+      {"rayleigh_taylor", "the paper's Rayleigh-Taylor case: mass and interface vs Grenier et al. (2009) at t=1,3,5",
+       dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor<D, K>(c, lc); })},
+      {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
+       dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
+  };
+  return all;
+}
+
+}  // namespace
+
+int list() {
+  for (const auto& v : registry()) std::printf("%-28s %s\n", v.name.c_str(), v.description.c_str());
+  return 0;
+}
+
+int run(const std::string& name, const std::filesystem::path& output, const std::vector<std::string>& sets) {
+  for (const auto& v : registry()) {
+    if (v.name != name) continue;
+    Context ctx{name, output, sets};
+    fs::create_directories(output);
+    const auto checks = v.body(ctx);
+    return print_checks(name, checks) ? 0 : 1;
+  }
+  std::string names;
+  for (const auto& v : registry()) names += (names.empty() ? "" : ", ") + v.name;
+  throw Error("no validation named '" + name + "'; available: " + names);
+}
+
 }  // namespace sphase::validation

@@ -1,0 +1,199 @@
+// Hu & Adams multiphase WCSPH terms on hand-placed particles against hand-computed values, and
+// conservation of linear momentum by the pair terms.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sphase/engine/wcsph_solver.hpp"
+#include "sphase/kernels/kernels.hpp"
+
+using namespace sphase;
+
+namespace {
+
+// Wendland C2 in 2-D written out by hand (paper eq. 2 with the 2-D factor 7/(4π h²)).
+double w2(double r, double h) {
+  const double q = r / h;
+  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
+}
+double dw2(double r, double h) {
+  const double q = r / h;
+  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * (-5.0 * q * std::pow(1 - q / 2, 3)) / h;
+}
+
+SimulationConfig two_phase_open_box(double dx) {
+  SimulationConfig c;
+  c.dim = 2;
+  c.domain_min = {0, 0};
+  c.domain_max = {1, 1};
+  for (auto& b : c.boundary) b = {BoundaryKind::Open, BoundaryKind::Open};
+  c.dx = dx;
+  c.h_over_dx = 1.5;
+  c.phases = {{"water", 1000, 1e-3, 7}, {"air", 1.2, 1.8e-5, 1.4}};
+  c.reference_phase = 0;
+  c.sound_speed = 20;
+  c.background_pressure = 500;
+  c.gravity = {0, 0};
+  return c;
+}
+
+}  // namespace
+
+TEST(TaitEos, PressureDensityRoundTripAndSoundSpeed) {
+  const TaitEos e{1000, 7, 1000 * 20.0 * 20.0 / 7, 100};
+  EXPECT_NEAR(e.pressure(1000), 100, 1e-9);
+  EXPECT_NEAR(e.pressure(1010), 1000 * 400.0 / 7 * (std::pow(1.01, 7) - 1) + 100, 1e-7);
+  EXPECT_NEAR(e.density(e.pressure(1003.7)), 1003.7, 1e-9);
+  EXPECT_NEAR(e.sound_speed(), 20, 1e-12);
+  // A gas sharing p0 at density ratio 1000 has the larger sound speed: √(1.4 p0 / 1).
+  const TaitEos gas{1, 1.4, e.p0, 100};
+  EXPECT_NEAR(gas.sound_speed(), std::sqrt(1.4 * e.p0), 1e-9);
+}
+
+TEST(PressureHuAdams2006, PairForceByHand) {
+  const double h = 0.1;
+  const Vec<2> r{{0.06, 0.08}};  // |r| = 0.1
+  const Vec<2> grad = r * (dw2(0.1, h) / 0.1);
+  const Vec<2> f = PressureHuAdams2006::pair_force(2.0, 0.5, 3.0, 0.25, grad);
+  const double coef = -(2.0 * 0.25 + 3.0 * 0.0625);
+  EXPECT_NEAR(f[0], coef * grad[0], 1e-12);
+  EXPECT_NEAR(f[1], coef * grad[1], 1e-12);
+  // Repulsive for positive pressures: the force on a points along r_ab (away from b).
+  EXPECT_GT(dot(f, r), 0);
+}
+
+TEST(ViscousHuAdams2006, PairForceByHand) {
+  const double h = 0.1, r = 0.1, eta2 = 1e-4 * h * h;
+  const double mu = ViscousHuAdams2006::pair_viscosity(1e-3, 1.8e-5);
+  EXPECT_NEAR(mu, 2 * 1e-3 * 1.8e-5 / (1e-3 + 1.8e-5), 1e-18);
+  const Vec<2> u{{1.0, -2.0}};
+  const Vec<2> f = ViscousHuAdams2006::pair_force(mu, 0.01, 0.02, r * dw2(r, h), r * r, eta2, u);
+  const double coef = mu * (1e-4 + 4e-4) * r * dw2(r, h) / (r * r + eta2);
+  EXPECT_NEAR(f[0], coef * 1.0, 1e-15);
+  EXPECT_NEAR(f[1], coef * -2.0, 1e-15);
+  EXPECT_LT(dot(f, u), 0);  // opposes the relative velocity
+}
+
+TEST(WallAdami2012, PressureIncludesBodyForce) {
+  // Wall particle at the origin, two fluid particles above it in a column under gravity.
+  WallAdami2012<2>::Accumulator acc;
+  const double h = 0.1;
+  const Vec<2> xw{{0, 0}}, x1{{0, 0.05}}, x2{{0.03, 0.1}};
+  acc.add(w2(norm(xw - x1), h), 100.0, 1000.0, xw - x1, Vec<2>{{1, 0}});
+  acc.add(w2(norm(xw - x2), h), 50.0, 1001.0, xw - x2, Vec<2>{{3, 0}});
+  const Vec<2> g{{0, -9.81}};
+  const double W1 = w2(norm(xw - x1), h), W2 = w2(norm(xw - x2), h);
+  const double expect = (100 * W1 + 50 * W2 + 9.81 * (1000 * 0.05 * W1 + 1001 * 0.1 * W2)) / (W1 + W2);
+  EXPECT_NEAR(WallAdami2012<2>::pressure(acc, g, 0.0), expect, 1e-9);
+  const Vec<2> ghost = WallAdami2012<2>::ghost_velocity(acc, Vec<2>{});
+  EXPECT_NEAR(ghost[0], -(1 * W1 + 3 * W2) / (W1 + W2), 1e-12);
+}
+
+TEST(WcsphSolver, TwoParticlesByHand) {
+  // Two water particles 0.8 dx apart along a diagonal, with velocities; number-density summation.
+  const double dx = 0.1;
+  SimulationConfig c = two_phase_open_box(dx);
+  const double h = 1.5 * dx;
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.5 + 0.048, 0.5 + 0.064}}};
+  fl.phase = {0, 0};
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  // Hand computation.
+  const double r = 0.08;
+  // Mass m = ρ0 / σ_lattice (undisturbed lattice at the reference density).
+  double sigma_lattice = 0;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) sigma_lattice += w2(dx * std::hypot(i, j), h);
+  const double m = 1000 / sigma_lattice;
+  const double sigma = w2(0, h) + w2(r, h);
+  const double rho = m * sigma, V = 1 / sigma;
+  const double p0 = 1000 * 400.0 / 7;
+  const double p = p0 * (std::pow(rho / 1000, 7) - 1) + 500;
+  const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  EXPECT_NEAR(f.mass[a], m, 1e-12 * m);
+  EXPECT_NEAR(f.rho[a], rho, 1e-9 * rho);
+  EXPECT_NEAR(f.p[a], p, 1e-9 * std::abs(p));
+  // Accelerations at rest: pressure only. r_ab = x_a − x_b points from b to a.
+  const Vec<2> rab = f.x[a] - f.x[b];
+  const Vec<2> grad = rab * (dw2(r, h) / r);
+  const Vec<2> acc = -(2 * p * V * V) / m * grad;
+  EXPECT_NEAR(f.a[a][0], acc[0], 1e-9 * norm(acc));
+  EXPECT_NEAR(f.a[a][1], acc[1], 1e-9 * norm(acc));
+  EXPECT_NEAR(f.a[b][0], -acc[0], 1e-9 * norm(acc));
+  // Now give a a velocity and re-evaluate: the viscous term adds by hand.
+  f.v[a] = Vec<2>{{0.3, -0.1}};
+  s.evaluate();
+  const double eta2 = 1e-4 * h * h;
+  const Vec<2> visc = (1e-3 * 2 * V * V * r * dw2(r, h) / (r * r + eta2)) / m * f.v[a];
+  EXPECT_NEAR(f.a[a][0], acc[0] + visc[0], 1e-9 * norm(acc));
+  EXPECT_NEAR(f.a[a][1], acc[1] + visc[1], 1e-9 * norm(acc));
+}
+
+TEST(WcsphSolver, ContinuityRateByHand) {
+  const double dx = 0.1;
+  SimulationConfig c = two_phase_open_box(dx);
+  c.density = DensityMethod::Continuity;
+  const double h = 1.5 * dx;
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.59, 0.5}}};
+  fl.phase = {0, 0};
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  f.v[a] = Vec<2>{{0.2, 0.05}};
+  s.evaluate();
+  // dρ_a/dt = ρ_a u_ab·∇_a W_ab V_b with V_b = dx² (continuity: m = ρ0 dx², ρ = ρ0).
+  const Vec<2> rab = f.x[a] - f.x[b];
+  const double r = norm(rab);
+  const double expect = 1000 * dot(f.v[a], rab * (dw2(r, h) / r)) * dx * dx;
+  EXPECT_NEAR(f.drho[a], expect, 1e-12 * std::abs(expect));
+  EXPECT_NEAR(f.drho[b], expect, 1e-12 * std::abs(expect));  // same ρ and V: symmetric
+}
+
+TEST(WcsphSolver, PairTermsConserveLinearMomentum) {
+  // Random two-phase cloud in a fully periodic box: Σ m_a a_a = 0 to round-off.
+  const double dx = 0.05;
+  SimulationConfig c = two_phase_open_box(dx);
+  for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  cases::FluidLattice<2> fl;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5 + 0.2 * u(rng)) * dx, (j + 0.5 + 0.2 * u(rng)) * dx}});
+      fl.phase.push_back(j < 10 ? 0 : 1);
+    }
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  for (std::size_t i = 0; i < f.size(); ++i) f.v[i] = Vec<2>{{u(rng), u(rng)}};
+  s.evaluate();
+  Vec<2> total{};
+  double scale = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    total += f.mass[i] * f.a[i];
+    scale += f.mass[i] * norm(f.a[i]);
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LT(std::abs(total[0]), 1e-13 * scale);
+  EXPECT_LT(std::abs(total[1]), 1e-13 * scale);
+}
+
+TEST(WcsphSolver, UndisturbedLatticeHasReferenceDensity) {
+  SimulationConfig c = two_phase_open_box(0.05);
+  for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  RegionConfig all;
+  all.shape = RegionConfig::Shape::Box;
+  all.min = {0, 0};
+  all.max = {1, 1};
+  all.phase = 1;
+  c.regions = {all};
+  WcsphSolver<2, WendlandC2<2>> s(c);
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) {
+    EXPECT_NEAR(s.fluid().rho[i], 1.2, 1e-12);
+    // One pair contributes ~3e3 m/s² here (background pressure 500 Pa); the lattice sum cancels
+    // it to round-off.
+    EXPECT_NEAR(s.fluid().a[i][0], 0.0, 1e-7);
+    EXPECT_NEAR(s.fluid().a[i][1], 0.0, 1e-7);
+  }
+}
