@@ -43,7 +43,8 @@ trap cleanup EXIT
 
 run_example() {  # $1 = output dir, rest = extra args
     local out="$1"; shift
-    ( cd "$WORK" && HOME="$CACHE_HOME" "$PY" "$EXAMPLE" --openmp -q \
+    ( cd "$WORK" && HOME="$CACHE_HOME" /usr/bin/time -f "%U %S" -o "$out.cpu" \
+        "$PY" "$EXAMPLE" --openmp -q \
         -d "$out" --logfile "$out/rt.log" "$@" ) >"$out.stdout" 2>&1 || {
         echo "PySPH run failed; last output:" >&2; tail -n 40 "$out.stdout" >&2; exit 1; }
 }
@@ -51,13 +52,13 @@ run_example() {  # $1 = output dir, rest = extra args
 mkdir -p "$WORK/warmup" "$WORK/timed"
 echo "[pysph] warm-up/compile run (cache: $CACHE_HOME) ..." >&2
 run_example "$WORK/warmup" --max-steps 2 --tf 1
-echo "[pysph] timed run: --tf $TF, OMP_NUM_THREADS=$OMP_NUM_THREADS, loadavg before: $(cut -d' ' -f1-3 /proc/loadavg) ..." >&2
+echo "[pysph] timed run: --tf $TF, OMP_NUM_THREADS=$OMP_NUM_THREADS ..." >&2
+head -n1 /proc/stat >"$WORK/stat.before"
 # pfreq large: only the initial and the final dumps are written
 run_example "$WORK/timed" --tf "$TF" --pfreq 100000000
-# a 1-min load average well above OMP_NUM_THREADS means other work shared the cores
-echo "[pysph] loadavg after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+head -n1 /proc/stat >"$WORK/stat.after"
 
-"$PY" - "$WORK/timed" "$OMP_NUM_THREADS" <<'EOF'
+"$PY" - "$WORK/timed" "$OMP_NUM_THREADS" "$WORK" "$(getconf CLK_TCK)" <<'EOF'
 import glob, os, re, sys
 from pysph.solver.utils import load
 out, threads = sys.argv[1], sys.argv[2]
@@ -72,6 +73,16 @@ last = sorted(glob.glob(os.path.join(out, "*_[0-9]*.npz")))[-1]
 d = load(last)
 steps = int(d["solver_data"]["count"])
 nfluid = sum(d["arrays"][n].get_number_of_particles() for n in ("fluid1", "fluid2"))
+# CPU time used by other processes (and VM steal) while the timed run ran:
+# machine-wide busy time from /proc/stat minus the run's own user+sys time.
+work, tck = sys.argv[3], float(sys.argv[4])
+busy = lambda f: (lambda v: (sum(v[:3]) + sum(v[5:8])) / tck)(
+    [int(x) for x in open(os.path.join(work, f)).read().split()[1:9]])
+own = sum(float(x) for x in open(out + ".cpu").read().split()[-2:])
+other = busy("stat.after") - busy("stat.before") - own
+print("[pysph] run CPU %.1f s; other processes/steal %.1f CPU-s during the run%s"
+      % (own, other, "  <-- WARNING: machine was not idle, timing unreliable"
+         if other > 0.05 * wall else ""), file=sys.stderr)
 print("pysph rayleigh_taylor N_fluid=%d steps=%d wall_s=%.2f "
       "fluid_particle_steps_per_s=%.0f threads=%s"
       % (nfluid, steps, wall, nfluid * steps / wall, threads))

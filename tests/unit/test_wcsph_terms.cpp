@@ -142,7 +142,7 @@ TEST(WcsphSolver, ContinuityRateByHand) {
   auto& f = s.fluid();
   const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
   f.v[a] = Vec<2>{{0.2, 0.05}};
-  s.evaluate();
+  s.compute_density_rate();
   // dρ_a/dt = ρ_a u_ab·∇_a W_ab V_b with V_b = dx² (continuity: m = ρ0 dx², ρ = ρ0).
   const Vec<2> rab = f.x[a] - f.x[b];
   const double r = norm(rab);

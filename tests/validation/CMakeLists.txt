@@ -1,8 +1,34 @@
-# Validation tests: each runs `sphase validate NAME`, which prints measured/reference/error/tolerance
-# lines and exits non-zero on any failure.
-set(SPHASE_VALIDATIONS_CI "" CACHE INTERNAL "")
-function(sphase_add_validation name)
+# Validation tests: each runs `sphase validate NAME`, which prints one
+#   NAME QUANTITY measured=V reference=R error=E tolerance=T PASS|FAIL
+# line per checked quantity and exits non-zero on any failure.
+function(sphase_add_validation name timeout)
   add_test(NAME validate_${name}
            COMMAND sphase validate ${name} --output ${CMAKE_BINARY_DIR}/validation/${name})
-  set_tests_properties(validate_${name} PROPERTIES LABELS validation)
+  set_tests_properties(validate_${name} PROPERTIES LABELS validation TIMEOUT ${timeout}
+                       ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
+
+sphase_add_validation(hydrostatic_free_surface 900)
+sphase_add_validation(hydrostatic_gas_liquid 900)
+sphase_add_validation(poiseuille_re0.1 600)
+sphase_add_validation(poiseuille_re10 600)
+sphase_add_validation(rayleigh_taylor 1200)
+sphase_add_validation(smoke_3d 300)
+
+# Every built-in case runs a few steps.
+file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
+foreach(case_file ${SPHASE_BUILTIN_CASES})
+  get_filename_component(case_name ${case_file} NAME_WE)
+  get_filename_component(case_base ${case_file} NAME)
+  string(REGEX REPLACE "\\.toml$" "" case_name "${case_base}")
+  add_test(NAME smoke_case_${case_name}
+           COMMAND sphase run ${case_name} --quiet --set time.max_steps=3
+                   --output ${CMAKE_BINARY_DIR}/smoke/${case_name})
+  set_tests_properties(smoke_case_${case_name} PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()
+
+# Command-line behaviour: a misspelt key is an error naming the file, line and key.
+add_test(NAME cli_misspelt_key_is_error
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)
+set_tests_properties(cli_misspelt_key_is_error PROPERTIES LABELS unit)

@@ -51,36 +51,36 @@ class WcsphSolver {
     dt_initial_ = dt_;
   }
 
-  /// Advances the state by one time step of the current size.
+  /// Advances the state by one time step of the current size (Störmer–Verlet):
+  ///   u½ = uⁿ + ½Δt aⁿ;  xⁿ⁺¹ = xⁿ + Δt u½;  [continuity: ρⁿ⁺¹ = ρⁿ + Δt D(xⁿ, u½)];
+  ///   aⁿ⁺¹ = a(xⁿ⁺¹, ρⁿ⁺¹, u½);  uⁿ⁺¹ = u½ + ½Δt aⁿ⁺¹.
+  /// With the continuity form the density is advanced like a position, with the rate of the
+  /// new half-step velocity; using the old rate instead makes the acoustic coupling of u and ρ
+  /// a forward-Euler update, which is unconditionally unstable.
   void step() {
     const Real dt = dt_;
     const std::size_t n = fluid_.size();
     const bool continuity = cfg_.density == DensityMethod::Continuity;
     VecD* x = fluid_.x.data(); VecD* v = fluid_.v.data(); const VecD* a = fluid_.a.data();
-    Real* rho = fluid_.rho.data(); const Real* drho = fluid_.drho.data();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
+    if (continuity) {
+      compute_density_rate();
+      Real* rho = fluid_.rho.data(); const Real* drho = fluid_.drho.data();
+      #pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) rho[i] += dt * drho[i];
+    }
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      v[i] += (0.5 * dt) * a[i];
-      if (continuity) rho[i] += 0.5 * dt * drho[i];
       x[i] += dt * v[i];
       wrap_periodic(x[i]);
     }
     time_ += dt;
     ++step_;
     evaluate();
-    x = fluid_.x.data(); v = fluid_.v.data(); a = fluid_.a.data();
-    rho = fluid_.rho.data(); drho = fluid_.drho.data();
-    Real* p = fluid_.p.data(); Real* vol = fluid_.vol.data();
-    const Real* m = fluid_.mass.data(); const std::int32_t* ph = fluid_.phase.data();
+    v = fluid_.v.data(); a = fluid_.a.data();
     #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      v[i] += (0.5 * dt) * a[i];
-      if (continuity) {
-        rho[i] += 0.5 * dt * drho[i];
-        p[i] = eos_[ph[i]].pressure(rho[i]);
-        vol[i] = m[i] / rho[i];
-      }
-    }
+    for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
     check_stability();
     dt_ = compute_dt();
   }
@@ -255,7 +255,7 @@ class WcsphSolver {
       fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
       fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
     }
-    pairs_ = 0;
+    pairs_ = continuity_pairs_;
   }
 
   void wall_pass() {
@@ -277,9 +277,44 @@ class WcsphSolver {
     pairs_ += pairs;
   }
 
+  /// dρ_a/dt of the continuity form (eq. 11) at the current positions and velocities.
+ public:
+  void compute_density_rate() {
+    const std::size_t n = fluid_.size();
+    const auto& x = fluid_.x;
+    const auto& xw = walls_.x;
+    const VecD* v = fluid_.v.data();
+    const Real* vol = fluid_.vol.data();
+    const VecD* vw = walls_.v_wall.data();
+    const Real* volw = walls_.vol.data();
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      Real div = 0;
+      std::uint64_t np = 0;
+      const VecD ui = v[i];
+      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t j, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        const Real rr = std::sqrt(r2);
+        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * (kernel_.derivative(rr) / rr)), vol[j]);
+        ++np;
+      });
+      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t w, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        const Real rr = std::sqrt(r2);
+        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * (kernel_.derivative(rr) / rr)), volw[w]);
+        ++np;
+      });
+      pairs += np;
+      fluid_.drho[i] = fluid_.rho[i] * div;
+    }
+    continuity_pairs_ = pairs;
+  }
+
+ private:
+
   void force_pass() {
     const std::size_t n = fluid_.size();
-    const bool continuity = cfg_.density == DensityMethod::Continuity;
     const VecD body = gravity_.at(time_);
     const Real damping = time_ < cfg_.damping_until ? cfg_.damping_rate : 0;  // settling only
     const auto& x = fluid_.x;
@@ -288,7 +323,6 @@ class WcsphSolver {
     const Real* p = fluid_.p.data();
     const Real* vol = fluid_.vol.data();
     const std::int32_t* ph = fluid_.phase.data();
-    const VecD* vw = walls_.v_wall.data();
     const VecD* vg = walls_.v_ghost.data();
     const Real* pw = walls_.p.data();
     const Real* volw = walls_.vol.data();
@@ -297,7 +331,6 @@ class WcsphSolver {
     #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
       VecD force{};
-      Real div = 0;
       std::uint64_t np = 0;
       const Real pi_ = p[i], vi = vol[i], mui = mu_[ph[i]];
       const VecD ui = v[i];
@@ -310,7 +343,6 @@ class WcsphSolver {
         force += PressureHuAdams2006::pair_force(pi_, vi, p[j], vol[j], grad);
         force += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mui, mu_[ph[j]]),
                                                 vi, vol[j], rr * dwdr, r2, eta2_, uij);
-        if (continuity) div += ContinuityColagrossi2003::pair(uij, grad, vol[j]);
         ++np;
       });
       wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t w, const VecD& r, Real r2) {
@@ -321,12 +353,10 @@ class WcsphSolver {
         force += PressureHuAdams2006::pair_force(pi_, vi, pw[w], volw[w], grad);
         if (noslip[w])
           force += ViscousHuAdams2006::pair_force(mui, vi, volw[w], rr * dwdr, r2, eta2_, ui - vg[w]);
-        if (continuity) div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), grad, volw[w]);
         ++np;
       });
       pairs += np;
       fluid_.a[i] = force / fluid_.mass[i] + body - damping * ui;
-      fluid_.drho[i] = continuity ? fluid_.rho[i] * div : 0;
     }
     pairs_ += pairs;
   }
@@ -408,7 +438,7 @@ class WcsphSolver {
   Real time_ = 0, dt_ = 0, dt_initial_ = 0;
   long step_ = 0;
   StepLimit limit_ = StepLimit::Acoustic;
-  std::uint64_t pairs_ = 0;
+  std::uint64_t pairs_ = 0, continuity_pairs_ = 0;
 };
 
 }  // namespace sphase

@@ -1,0 +1,22 @@
+# A case file with a misspelt key must fail with a message naming the file, the line and the key.
+file(MAKE_DIRECTORY ${WORK})
+file(WRITE ${WORK}/typo.toml "dimension = 2\n[domain]\nmin = [0.0, 0.0]\nmax = [1.0, 1.0]\n[domain.boundary]\nx_min = \"no_slip\"\nx_max = \"no_slip\"\ny_min = \"no_slip\"\ny_max = \"no_slip\"\n[particles]\nresolution = 10\n[[phase]]\nname = \"water\"\ndensity = 1000.0\n[eos]\nsound_speed = 10.0\n[[region]]\nphase = \"water\"\nshape = \"box\"\nmin = [0.0, 0.0]\nmax = [1.0, 0.5]\n[time]\nend = 0.1\nedn = 0.2\n")
+execute_process(COMMAND ${SPHASE} run ${WORK}/typo.toml --output ${WORK}/out
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "sphase accepted a misspelt key")
+endif()
+foreach(needle "typo.toml:24" "time.edn" "did you mean 'end'")
+  string(FIND "${err}" "${needle}" pos)
+  if(pos EQUAL -1)
+    message(FATAL_ERROR "error message lacks '${needle}':\n${err}")
+  endif()
+endforeach()
+# A wrong value type names the key too.
+execute_process(COMMAND ${SPHASE} run ${WORK}/typo.toml --set time.edn=0 --set particles.kernel=wendland
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+string(FIND "${err}" "wendland_c2" pos)
+if(rc EQUAL 0 OR pos EQUAL -1)
+  message(FATAL_ERROR "bad kernel name not reported with the allowed values:\n${err}")
+endif()
+message(STATUS "errors reported as expected")
