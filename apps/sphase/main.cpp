@@ -57,7 +57,7 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
   const auto file = io::resolve_case(name);
   auto lc = io::load_case(file, sets);
   if (out.empty()) out = std::filesystem::path("output") / lc.config.name;
-  RunOptions opt{out, quiet, lc.config.write_vtk, lc.resolved_toml};
+  RunOptions opt{out, quiet, true, lc.resolved_toml};
   std::printf("sphase: case %s (%s), %d-D, output to %s, %d threads\n", lc.config.name.c_str(),
               file.string().c_str(), lc.config.dim, out.string().c_str(), omp_get_max_threads());
   io::install_interrupt_handler();

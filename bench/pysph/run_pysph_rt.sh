@@ -23,6 +23,13 @@
 # solver's iteration count stored in the final .npz output, N_fluid the sizes
 # of the fluid1 + fluid2 arrays in that file.
 #
+# The timing is only meaningful on an otherwise idle machine (with OpenMP a
+# thread that loses its core stalls the others at every barrier: a busy box
+# gave 3x lower numbers).  The script therefore compares the machine-wide busy
+# CPU time (/proc/stat) during the timed run with the run's own user+sys time
+# and prints, on stderr, how much CPU other processes took, with a WARNING if
+# that exceeds 5% of the run's wall time.
+#
 # Prints one line:
 #   pysph rayleigh_taylor N_fluid=<n> steps=<s> wall_s=<t> fluid_particle_steps_per_s=<v> threads=<k>
 set -euo pipefail

@@ -13,6 +13,7 @@ namespace sphase {
 enum class BoundaryKind { NoSlip, FreeSlip, Periodic, Open };
 enum class KernelKind { WendlandC2, WendlandC4, CubicSpline };
 enum class DensityMethod { Summation, Continuity };
+enum class PressureTerm { HuAdams2006, DensityWeighted };
 
 struct PhaseConfig {
   std::string name;
@@ -43,6 +44,7 @@ struct SimulationConfig {
   Real h_over_dx = 1.5; // smoothing length / spacing [-]
   KernelKind kernel = KernelKind::WendlandC2;
   DensityMethod density = DensityMethod::Summation;
+  PressureTerm pressure_term = PressureTerm::HuAdams2006;
 
   std::vector<PhaseConfig> phases;
   int reference_phase = 0;       // phase whose sound speed is given

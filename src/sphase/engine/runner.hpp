@@ -94,7 +94,7 @@ class Runner {
     } catch (const InstabilityError&) {
       progress.finish();
       if (opt_.write_files) {
-        write_vtp(opt_.output_dir / "unstable_state.vtp");
+        write_vtp(opt_.output_dir / "unstable_state.vtp");  // written even with vtk = false
         write_diagnostics();
         diag_->flush();
       }
@@ -138,6 +138,7 @@ class Runner {
   }
 
   void write_state(long index) {
+    if (!s_.config().write_vtk) return;
     char name[64];
     std::snprintf(name, sizeof name, "fluid_%06ld.vtp", index);
     write_vtp(opt_.output_dir / name);

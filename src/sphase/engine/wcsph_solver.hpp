@@ -20,6 +20,7 @@
 #include "sphase/physics/density/continuity_colagrossi2003.hpp"
 #include "sphase/physics/density/number_density_hu_adams2006.hpp"
 #include "sphase/physics/eos/tait.hpp"
+#include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
@@ -27,6 +28,9 @@ namespace sphase {
 
 /// Which limit set the current time step (reported in logs).
 enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum };
+
+/// Most phases a case may define.
+inline constexpr std::size_t kMaxPhases = 8;
 
 template <int D, class Kernel>
 class WcsphSolver {
@@ -121,12 +125,14 @@ class WcsphSolver {
     if (cfg_.density == DensityMethod::Summation) number_density_pass();
     else state_from_density();
     wall_pass();
-    force_pass();
+    if (cfg_.pressure_term == PressureTerm::DensityWeighted) force_pass<PressureTerm::DensityWeighted>();
+    else force_pass<PressureTerm::HuAdams2006>();
   }
 
  private:
   void setup_phases() {
     SPHASE_REQUIRE(!cfg_.phases.empty(), "no phases defined");
+    SPHASE_REQUIRE(cfg_.phases.size() <= kMaxPhases, "at most " << kMaxPhases << " phases are supported");
     const PhaseConfig& ref = cfg_.phases[cfg_.reference_phase];
     const Real p0 = ref.density * cfg_.sound_speed * cfg_.sound_speed / ref.gamma;
     c_max_ = 0;
@@ -258,19 +264,32 @@ class WcsphSolver {
     pairs_ = continuity_pairs_;
   }
 
+  /// Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
+  /// the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
+  /// sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into the
+  /// pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
   void wall_pass() {
     const std::size_t nw = walls_.size();
+    const std::size_t nph = eos_.size();
     const auto& x = fluid_.x;
     const VecD body = gravity_.at(time_);
+    wall_phase_pressure_.resize(nw * nph);
     std::uint64_t pairs = 0;
     #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t w = 0; w < nw; ++w) {
-      typename WallAdami2012<D>::Accumulator acc;
+      using Acc = typename WallAdami2012<D>::Accumulator;
+      Acc acc;
+      std::array<Acc, kMaxPhases> per_phase{};
       fluid_cells_.for_each_neighbor(walls_.x[w], x, support_, [&](std::uint32_t f, const VecD& r_wf, Real r2) {
-        acc.add(kernel_.value(std::sqrt(r2)), fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
+        const Real wgt = kernel_.value(std::sqrt(r2));
+        acc.add(wgt, fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
+        if (nph > 1) per_phase[fluid_.phase[f]].add(wgt, fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
         ++pairs;
       });
-      walls_.p[w] = WallAdami2012<D>::pressure(acc, body, cfg_.background_pressure);
+      const Real p_all = WallAdami2012<D>::pressure(acc, body, cfg_.background_pressure);
+      walls_.p[w] = p_all;
+      for (std::size_t k = 0; k < nph; ++k)
+        wall_phase_pressure_[w * nph + k] = nph > 1 ? WallAdami2012<D>::pressure(per_phase[k], body, p_all) : p_all;
       walls_.v_ghost[w] = walls_.no_slip[w] ? WallAdami2012<D>::ghost_velocity(acc, walls_.v_wall[w])
                                             : walls_.v_wall[w];
     }
@@ -313,6 +332,7 @@ class WcsphSolver {
 
  private:
 
+  template <PressureTerm Pressure>
   void force_pass() {
     const std::size_t n = fluid_.size();
     const VecD body = gravity_.at(time_);
@@ -322,9 +342,11 @@ class WcsphSolver {
     const VecD* v = fluid_.v.data();
     const Real* p = fluid_.p.data();
     const Real* vol = fluid_.vol.data();
+    const Real* rho = fluid_.rho.data();
     const std::int32_t* ph = fluid_.phase.data();
     const VecD* vg = walls_.v_ghost.data();
-    const Real* pw = walls_.p.data();
+    const Real* pw = wall_phase_pressure_.data();
+    const std::size_t nph = eos_.size();
     const Real* volw = walls_.vol.data();
     const std::int32_t* noslip = walls_.no_slip.data();
     std::uint64_t pairs = 0;
@@ -332,7 +354,9 @@ class WcsphSolver {
     for (std::size_t i = 0; i < n; ++i) {
       VecD force{};
       std::uint64_t np = 0;
-      const Real pi_ = p[i], vi = vol[i], mui = mu_[ph[i]];
+      const Real pi_ = p[i], vi = vol[i], rhoi = rho[i], mui = mu_[ph[i]];
+      const std::size_t phi = static_cast<std::size_t>(ph[i]);
+      const TaitEos& eos_i = eos_[ph[i]];
       const VecD ui = v[i];
       fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t j, const VecD& r, Real r2) {
         if (r2 == 0) return;
@@ -340,7 +364,10 @@ class WcsphSolver {
         const Real dwdr = kernel_.derivative(rr);
         const VecD grad = r * (dwdr / rr);
         const VecD uij = ui - v[j];
-        force += PressureHuAdams2006::pair_force(pi_, vi, p[j], vol[j], grad);
+        if constexpr (Pressure == PressureTerm::DensityWeighted)
+          force += PressureDensityWeightedAdami2012::pair_force(pi_, rhoi, vi, p[j], rho[j], vol[j], grad);
+        else
+          force += PressureHuAdams2006::pair_force(pi_, vi, p[j], vol[j], grad);
         force += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mui, mu_[ph[j]]),
                                                 vi, vol[j], rr * dwdr, r2, eta2_, uij);
         ++np;
@@ -350,7 +377,13 @@ class WcsphSolver {
         const Real rr = std::sqrt(r2);
         const Real dwdr = kernel_.derivative(rr);
         const VecD grad = r * (dwdr / rr);
-        force += PressureHuAdams2006::pair_force(pi_, vi, pw[w], volw[w], grad);
+        if constexpr (Pressure == PressureTerm::DensityWeighted) {
+          // Wall density for this pair from the wall pressure through a's EOS (Adami et al. 2012).
+          const Real p_w = pw[w * nph + phi];
+          force += PressureDensityWeightedAdami2012::pair_force(pi_, rhoi, vi, p_w, eos_i.density(p_w), volw[w], grad);
+        } else {
+          force += PressureHuAdams2006::pair_force(pi_, vi, pw[w * nph + phi], volw[w], grad);
+        }
         if (noslip[w])
           force += ViscousHuAdams2006::pair_force(mui, vi, volw[w], rr * dwdr, r2, eta2_, ui - vg[w]);
         ++np;
@@ -439,6 +472,7 @@ class WcsphSolver {
   long step_ = 0;
   StepLimit limit_ = StepLimit::Acoustic;
   std::uint64_t pairs_ = 0, continuity_pairs_ = 0;
+  std::vector<Real> wall_phase_pressure_;   // [wall * n_phases + phase]
 };
 
 }  // namespace sphase

@@ -99,6 +99,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.kernel = kernel == "wendland_c2" ? KernelKind::WendlandC2 : (kernel == "wendland_c4" ? KernelKind::WendlandC4 : KernelKind::CubicSpline);
   const std::string density = part.choice("density", {"summation", "continuity"}, std::string("summation"));
   c.density = density == "summation" ? DensityMethod::Summation : DensityMethod::Continuity;
+  const std::string pterm = part.choice("pressure_term", {"hu_adams2006", "density_weighted"}, std::string("hu_adams2006"));
+  c.pressure_term = pterm == "hu_adams2006" ? PressureTerm::HuAdams2006 : PressureTerm::DensityWeighted;
 
   // Phases, in file order.
   std::map<std::string, int> phase_index;

@@ -98,52 +98,55 @@ std::vector<std::pair<double, double>> binned(const FluidSet<D>& f, int axis, do
 
 // ---------------------------------------------------------------------------------------------
 // 1. Hydrostatic tanks.
-// Pressure profile: particles binned in rows of height dx; the mean pressure of each row is
-// compared with the hydrostatic p_ref(y) = p_top + ρ0 |g| (y_top − y), where y_top is the free
-// surface (a) or the interface (b) and p_top the measured pressure there (0 for (a), the mean gas
-// pressure for (b)). Rows closer than 3h to the surface/interface are excluded (kernel truncation).
-// Error of a row: |p − p_ref| / (ρ0 |g| (y_top − y)); the check is the largest over the rows.
+// Pressure profile: liquid particles binned in rows of height dx; the mean pressure of each row is
+// compared with the weight of the liquid above it, p_ref(y) = p_top + |g| m_above(y) / A (A the
+// horizontal area, m_above the mass of the rows above plus half of the row's own), which holds
+// whatever the liquid's compression. p_top is the background pressure (free surface, a) or the
+// mean gas pressure (b). Rows closer than 3h to the surface/interface are excluded (kernel
+// truncation). Error of a row: |p − p_ref| / (p_ref − p_top); the check is the largest over rows.
 template <int D, class K>
 std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_phase) {
   const SimulationConfig& cfg = lc.config;
   WcsphSolver<D, K> s(cfg);
   const std::size_t n = s.fluid().size();
   std::vector<double> max_speed_series;
-  RunResult r = run_solver(s, ctx, lc, [&](const WcsphSolver<D, K>& sv) {
+  run_solver(s, ctx, lc, [&](const WcsphSolver<D, K>& sv) {
     double vmax = 0;
     for (std::size_t i = 0; i < sv.fluid().size(); ++i) vmax = std::max(vmax, norm(sv.fluid().v[i]));
     max_speed_series.push_back(vmax);
   });
-  (void)r;
   const auto& f = s.fluid();
   const int up = D - 1;
   const double g = std::abs(cfg.gravity[up]);
-  const double width = cfg.domain_max[0] - cfg.domain_min[0];
-  const double depth_y = D == 3 ? cfg.domain_max[1] - cfg.domain_min[1] : 1.0;
-  const double rho_l = cfg.phases[0].density;
-  // Surface / interface height from the liquid's volume: Σ V_liquid / (horizontal area).
+  double area = 1;
+  for (int d = 0; d < D - 1; ++d) area *= cfg.domain_max[d] - cfg.domain_min[d];
+  // Surface / interface height from the liquid's volume: Σ V_liquid / A.
   double vol_l = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (f.phase[i] == 0) vol_l += f.vol[i];
-  const double y_top = cfg.domain_min[up] + vol_l / (width * depth_y);
-  double p_top = 0;
+  const double y_top = cfg.domain_min[up] + vol_l / area;
+  double p_top = cfg.background_pressure;
   if (two_phase) {
     double sp = 0, cnt = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (f.phase[i] == 1 && f.x[i][up] > y_top + 3 * s.kernel().h) { sp += f.p[i]; cnt += 1; }
     p_top = sp / cnt;
-  } else {
-    p_top = cfg.background_pressure;
   }
   const double exclude = 3 * s.kernel().h;
-  const int nb = static_cast<int>(std::ceil((y_top - cfg.domain_min[up]) / cfg.dx));
-  const auto rows = binned<D>(f, up, cfg.domain_min[up], cfg.dx, nb,
-                              [&](std::size_t i) { return f.phase[i] == 0; },
-                              [&](std::size_t i) { return f.p[i]; });
-  double worst = 0;
+  const int nb = static_cast<int>(std::ceil((y_top - cfg.domain_min[up]) / cfg.dx)) + 2;
+  std::vector<double> row_y(nb, 0), row_p(nb, 0), row_m(nb, 0), row_n(nb, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (f.phase[i] != 0) continue;
+    const int b = std::clamp(static_cast<int>(std::floor((f.x[i][up] - cfg.domain_min[up]) / cfg.dx)), 0, nb - 1);
+    row_y[b] += f.x[i][up]; row_p[b] += f.p[i]; row_m[b] += f.mass[i]; row_n[b] += 1;
+  }
+  double worst = 0, mass_above = 0;
   std::vector<std::vector<double>> prof;
-  for (const auto& [y, p] : rows) {
-    const double head = rho_l * g * (y_top - y);
+  for (int b = nb - 1; b >= 0; --b) {
+    if (row_n[b] == 0) continue;
+    const double y = row_y[b] / row_n[b], p = row_p[b] / row_n[b];
+    const double head = g * (mass_above + 0.5 * row_m[b]) / area;
+    mass_above += row_m[b];
     prof.push_back({y, p, p_top + head});
     if (y_top - y < exclude) continue;
     worst = std::max(worst, std::abs(p - p_top - head) / head);

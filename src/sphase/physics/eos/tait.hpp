@@ -3,6 +3,7 @@
 // phases so that they are in balance at rest (Hu & Adams 2006):
 //   p = p0 [(ρ/ρ0)^γ − 1] + p_bg,   c = √(γ p0 / ρ0).
 // Units: ρ0 [kg/m³], p0, p_bg [Pa], γ [-].
+#include <algorithm>
 #include <cmath>
 
 #include "sphase/core/types.hpp"
@@ -16,8 +17,9 @@ struct TaitEos {
   Real p_background;  // background pressure added to every phase [Pa]
 
   Real pressure(Real rho) const { return p0 * (std::pow(rho / rho0, gamma) - 1) + p_background; }
-  /// Inverse of pressure(): the density at which the phase has pressure p.
-  Real density(Real p) const { return rho0 * std::pow((p - p_background) / p0 + 1, 1 / gamma); }
+  /// Inverse of pressure(): the density at which the phase has pressure p (0 below the
+  /// pressure of zero density, p_bg − p0).
+  Real density(Real p) const { return rho0 * std::pow(std::max((p - p_background) / p0 + 1, Real(0)), 1 / gamma); }
   /// Sound speed at the reference density [m/s].
   Real sound_speed() const { return std::sqrt(gamma * p0 / rho0); }
 };

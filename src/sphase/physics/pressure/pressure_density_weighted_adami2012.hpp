@@ -1,0 +1,26 @@
+#pragma once
+// Multiphase pressure force with the density-weighted inter-particle pressure of Hu & Adams
+// (2009) and Adami, Hu & Adams (2012, eq. 5):
+//   a_a = −(1/m_a) Σ_b (V_a² + V_b²) p̃_ab ∇_a W_ab,   p̃_ab = (ρ_b p_a + ρ_a p_b) / (ρ_a + ρ_b).
+// Across an interface of large density ratio p̃_ab is close to the lighter phase's pressure, so a
+// gas particle does not feel the hydrostatic pressure variation inside the neighbouring liquid
+// (with eq. 15 it does, and is accelerated by ~ρ_liquid/ρ_gas · g). Within one phase it reduces
+// to ½(p_a + p_b)(V_a² + V_b²). Antisymmetric: momentum is conserved to round-off.
+// Units: p [Pa], ρ [kg/m³], V [m^D], ∇W [1/m^(D+1)] → m_a a_a [N].
+#include "sphase/core/types.hpp"
+
+namespace sphase {
+
+struct PressureDensityWeightedAdami2012 {
+  static Real interparticle_pressure(Real p_a, Real rho_a, Real p_b, Real rho_b) {
+    return (rho_b * p_a + rho_a * p_b) / (rho_a + rho_b);
+  }
+  /// m_a a_a contribution of the pair (divide the sum by m_a).
+  template <int D>
+  static Vec<D> pair_force(Real p_a, Real rho_a, Real vol_a, Real p_b, Real rho_b, Real vol_b,
+                           const Vec<D>& grad_w) {
+    return -((vol_a * vol_a + vol_b * vol_b) * interparticle_pressure(p_a, rho_a, p_b, rho_b)) * grad_w;
+  }
+};
+
+}  // namespace sphase
