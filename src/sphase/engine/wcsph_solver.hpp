@@ -85,8 +85,8 @@ class WcsphSolver {
     v = fluid_.v.data(); a = fluid_.a.data();
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
+    dt_ = compute_dt();  // before the check: a step clipped to an output time is not a collapse
     check_stability();
-    dt_ = compute_dt();
   }
 
   Real time() const { return time_; }

@@ -96,6 +96,17 @@ std::vector<std::pair<double, double>> binned(const FluidSet<D>& f, int axis, do
   return out;
 }
 
+// Total mass summed in particle-id order, so that the sum does not depend on the storage order
+// (particles are re-sorted by cell every step) and "mass is exact" can be checked bit for bit.
+template <int D>
+double total_mass_by_id(const FluidSet<D>& f) {
+  std::vector<double> m(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) m[static_cast<std::size_t>(f.id[i])] = f.mass[i];
+  double s = 0;
+  for (double v : m) s += v;
+  return s;
+}
+
 // ---------------------------------------------------------------------------------------------
 // 1. Hydrostatic tanks.
 // Pressure profile: liquid particles binned in rows of height dx; the mean pressure of each row is
@@ -257,8 +268,7 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
   } else {
     const SimulationConfig& cfg = lc.config;
     WcsphSolver<2, K> s(cfg);
-    double mass0 = 0;
-    for (double m : s.fluid().mass) mass0 += m;
+    const double mass0 = total_mass_by_id(s.fluid());
     const int heavy = 1;
     std::map<int, std::pair<double, double>> dist;  // t -> (mean, max) in dx
     run_solver(s, ctx, lc, [&](const WcsphSolver<2, K>& sv) {
@@ -280,13 +290,12 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
       write_csv(ctx.output / ("particles_t" + std::to_string(t) + ".csv"), "x,y,phase", parts);
       write_csv(ctx.output / ("contour_t" + std::to_string(t) + ".csv"), "x0,y0,x1,y1", cont);
     });
-    double mass1 = 0;
-    for (double m : s.fluid().mass) mass1 += m;
+    const double mass1 = total_mass_by_id(s.fluid());
     std::vector<std::vector<double>> metrics;
     for (const auto& [t, d] : dist) metrics.push_back({double(t), d.first, d.second});
     write_csv(ctx.output / "metrics.csv", "time,mean_distance_dx,max_distance_dx", metrics);
     plot("rayleigh_taylor", ctx.output);
-    std::vector<Check> checks{{"relative_mass_change", std::abs(mass1 - mass0) / mass0, 0.0, 1e-14, false}};
+    std::vector<Check> checks{{"relative_mass_change", std::abs(mass1 - mass0) / mass0, 0.0, 0.0, false}};
     // Distances from the reference contour to ours, in particle spacings. Tolerances: the mean
     // within 2 spacings at t = 1 and 3 (shape captured), within 4 at t = 5 (rolled-up tails).
     for (const auto& [t, d] : dist) {
@@ -304,16 +313,13 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
 template <int D, class K>
 std::vector<Check> smoke(Context& ctx, const io::LoadedCase& lc) {
   WcsphSolver<D, K> s(lc.config);
-  double m0 = 0;
-  for (double m : s.fluid().mass) m0 += m;
+  const double m0 = total_mass_by_id(s.fluid());
   const RunResult r = run_solver(s, ctx, lc);
-  double m1 = 0;
-  Vec<D> mom{};
-  for (std::size_t i = 0; i < s.fluid().size(); ++i) { m1 += s.fluid().mass[i]; mom += s.fluid().mass[i] * s.fluid().v[i]; }
+  const double m1 = total_mass_by_id(s.fluid());
   std::printf("%s: %zu fluid + %zu wall particles, %ld steps, %.3g fluid particle-steps/s\n", ctx.name.c_str(),
               r.fluid_particles, r.wall_particles, r.steps, r.particle_steps_per_second);
   return {{"reached_end_time", s.time(), lc.config.t_end, 1e-9, true},
-          {"relative_mass_change", std::abs(m1 - m0) / m0, 0.0, 1e-14, false},
+          {"relative_mass_change", std::abs(m1 - m0) / m0, 0.0, 0.0, false},
           {"steps_run_at_least_10", double(r.steps >= 10), 1.0, 0.0, false}};
 }
 
