@@ -25,7 +25,7 @@
 #
 # The timing is only meaningful on an otherwise idle machine (with OpenMP a
 # thread that loses its core stalls the others at every barrier: a busy box
-# gave 3x lower numbers).  The script therefore compares the machine-wide busy
+# gave 3-10x lower numbers).  The script therefore compares the machine-wide busy
 # CPU time (/proc/stat) during the timed run with the run's own user+sys time
 # and prints, on stderr, how much CPU other processes took, with a WARNING if
 # that exceeds 5% of the run's wall time.

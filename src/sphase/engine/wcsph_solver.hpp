@@ -15,6 +15,7 @@
 #include "sphase/core/particle_set.hpp"
 #include "sphase/engine/config.hpp"
 #include "sphase/neighbors/cell_list.hpp"
+#include "sphase/neighbors/neighbor_list.hpp"
 #include "sphase/physics/body_force/gravity.hpp"
 #include "sphase/physics/boundary/wall_adami2012.hpp"
 #include "sphase/physics/density/continuity_colagrossi2003.hpp"
@@ -220,6 +221,7 @@ class WcsphSolver {
   }
 
   void sort_particles() {
+    lists_valid_ = false;  // positions changed since the lists were built
     const auto& order = fluid_cells_.build(fluid_.x);
     bool identity = true;
     for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
@@ -229,29 +231,28 @@ class WcsphSolver {
     }
   }
 
+  // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14); builds the
+  // neighbour lists that the force pass then reuses at the same positions.
   void number_density_pass() {
-    const std::size_t n = fluid_.size();
     const auto& x = fluid_.x;
-    const auto& xw = walls_.x;
-    std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      Real sigma = 0;
-      std::uint64_t np = 0;
-      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t, const VecD&, Real r2) {
-        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
-        ++np;
-      });
-      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t, const VecD&, Real r2) {
-        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
-        ++np;
-      });
-      pairs += np;
-      fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
-      fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
-      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
-    }
-    pairs_ = pairs;
+    Real* sigma = fluid_.rho.data();  // accumulated here, turned into ρ below
+    fluid_nbrs_.build(x, fluid_cells_, x, support_, box_, [&](std::size_t q) { sigma[q] = 0; },
+        [&](std::size_t q, std::uint32_t, const VecD&, Real r2) {
+          sigma[q] += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
+        },
+        [](std::size_t) {});
+    wall_nbrs_.build(x, wall_cells_, walls_.x, support_, box_, [](std::size_t) {},
+        [&](std::size_t q, std::uint32_t, const VecD&, Real r2) {
+          sigma[q] += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
+        },
+        [&](std::size_t q) {
+          const Real sg = sigma[q];
+          fluid_.rho[q] = NumberDensityHuAdams2006::density(fluid_.mass[q], sg);
+          fluid_.vol[q] = NumberDensityHuAdams2006::volume(sg);
+          fluid_.p[q] = eos_[fluid_.phase[q]].pressure(fluid_.rho[q]);
+        });
+    lists_valid_ = true;
+    pairs_ = fluid_nbrs_.pair_count() + wall_nbrs_.pair_count();
   }
 
   void state_from_density() {
@@ -306,19 +307,20 @@ class WcsphSolver {
     const Real* vol = fluid_.vol.data();
     const VecD* vw = walls_.v_wall.data();
     const Real* volw = walls_.vol.data();
+    SPHASE_REQUIRE(lists_valid_, "internal: neighbour lists are stale");
     std::uint64_t pairs = 0;
     #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
       Real div = 0;
       std::uint64_t np = 0;
       const VecD ui = v[i];
-      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t j, const VecD& r, Real r2) {
+      fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) {
         if (r2 == 0) return;
         const Real rr = std::sqrt(r2);
         div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * (kernel_.derivative(rr) / rr)), vol[j]);
         ++np;
       });
-      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t w, const VecD& r, Real r2) {
+      wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) {
         if (r2 == 0) return;
         const Real rr = std::sqrt(r2);
         div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * (kernel_.derivative(rr) / rr)), volw[w]);
@@ -332,6 +334,9 @@ class WcsphSolver {
 
  private:
 
+  // Pressure (eq. 15 or the density-weighted form) and viscous (eq. 16) forces from fluid and
+  // wall neighbours, then a = F/m + g (− settling damping). Reuses the neighbour lists when they
+  // are valid for these positions (summation), builds them otherwise (continuity).
   template <PressureTerm Pressure>
   void force_pass() {
     const std::size_t n = fluid_.size();
@@ -349,49 +354,55 @@ class WcsphSolver {
     const std::size_t nph = eos_.size();
     const Real* volw = walls_.vol.data();
     const std::int32_t* noslip = walls_.no_slip.data();
-    std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      VecD force{};
-      std::uint64_t np = 0;
-      const Real pi_ = p[i], vi = vol[i], rhoi = rho[i], mui = mu_[ph[i]];
-      const std::size_t phi = static_cast<std::size_t>(ph[i]);
-      const TaitEos& eos_i = eos_[ph[i]];
-      const VecD ui = v[i];
-      fluid_cells_.for_each_neighbor(x[i], x, support_, [&](std::uint32_t j, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        const Real rr = std::sqrt(r2);
-        const Real dwdr = kernel_.derivative(rr);
-        const VecD grad = r * (dwdr / rr);
-        const VecD uij = ui - v[j];
-        if constexpr (Pressure == PressureTerm::DensityWeighted)
-          force += PressureDensityWeightedAdami2012::pair_force(pi_, rhoi, vi, p[j], rho[j], vol[j], grad);
-        else
-          force += PressureHuAdams2006::pair_force(pi_, vi, p[j], vol[j], grad);
-        force += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mui, mu_[ph[j]]),
-                                                vi, vol[j], rr * dwdr, r2, eta2_, uij);
-        ++np;
-      });
-      wall_cells_.for_each_neighbor(x[i], xw, support_, [&](std::uint32_t w, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        const Real rr = std::sqrt(r2);
-        const Real dwdr = kernel_.derivative(rr);
-        const VecD grad = r * (dwdr / rr);
-        if constexpr (Pressure == PressureTerm::DensityWeighted) {
-          // Wall density for this pair from the wall pressure through a's EOS (Adami et al. 2012).
-          const Real p_w = pw[w * nph + phi];
-          force += PressureDensityWeightedAdami2012::pair_force(pi_, rhoi, vi, p_w, eos_i.density(p_w), volw[w], grad);
-        } else {
-          force += PressureHuAdams2006::pair_force(pi_, vi, pw[w * nph + phi], volw[w], grad);
-        }
-        if (noslip[w])
-          force += ViscousHuAdams2006::pair_force(mui, vi, volw[w], rr * dwdr, r2, eta2_, ui - vg[w]);
-        ++np;
-      });
-      pairs += np;
-      fluid_.a[i] = force / fluid_.mass[i] + body - damping * ui;
+    VecD* force = fluid_.a.data();  // accumulates m_a a_a, turned into a_a at the end
+
+    auto fluid_pair = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) {
+      if (r2 == 0) return;
+      const Real rr = std::sqrt(r2);
+      const Real dwdr = kernel_.derivative(rr);
+      const VecD grad = r * (dwdr / rr);
+      VecD f;
+      if constexpr (Pressure == PressureTerm::DensityWeighted)
+        f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad);
+      else
+        f = PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
+      f += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mu_[ph[i]], mu_[ph[j]]),
+                                          vol[i], vol[j], rr * dwdr, r2, eta2_, VecD(v[i] - v[j]));
+      force[i] += f;
+    };
+    auto wall_pair = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) {
+      if (r2 == 0) return;
+      const Real rr = std::sqrt(r2);
+      const Real dwdr = kernel_.derivative(rr);
+      const VecD grad = r * (dwdr / rr);
+      const Real p_w = pw[w * nph + static_cast<std::size_t>(ph[i])];
+      VecD f;
+      if constexpr (Pressure == PressureTerm::DensityWeighted)
+        // Wall density for this pair from the wall pressure through a's EOS (Adami et al. 2012).
+        f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p_w, eos_[ph[i]].density(p_w), volw[w], grad);
+      else
+        f = PressureHuAdams2006::pair_force(p[i], vol[i], p_w, volw[w], grad);
+      if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], vol[i], volw[w], rr * dwdr, r2, eta2_, VecD(v[i] - vg[w]));
+      force[i] += f;
+    };
+    auto zero = [&](std::size_t i) { force[i] = VecD{}; };
+    auto none = [](std::size_t) {};
+    auto finish = [&](std::size_t i) { force[i] = force[i] / fluid_.mass[i] + body - damping * v[i]; };
+
+    if (lists_valid_) {
+      #pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        zero(i);
+        fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) { fluid_pair(i, j, r, r2); });
+        wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) { wall_pair(i, w, r, r2); });
+        finish(i);
+      }
+    } else {
+      fluid_nbrs_.build(x, fluid_cells_, x, support_, box_, zero, fluid_pair, none);
+      wall_nbrs_.build(x, wall_cells_, xw, support_, box_, none, wall_pair, finish);
+      lists_valid_ = true;
     }
-    pairs_ += pairs;
+    pairs_ += fluid_nbrs_.pair_count() + wall_nbrs_.pair_count();
   }
 
   Real compute_dt() {
@@ -473,6 +484,8 @@ class WcsphSolver {
   StepLimit limit_ = StepLimit::Acoustic;
   std::uint64_t pairs_ = 0, continuity_pairs_ = 0;
   std::vector<Real> wall_phase_pressure_;   // [wall * n_phases + phase]
+  NeighborList<D> fluid_nbrs_, wall_nbrs_;  // fluid→fluid and fluid→wall, valid while lists_valid_
+  bool lists_valid_ = false;
 };
 
 }  // namespace sphase

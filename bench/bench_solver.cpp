@@ -1,0 +1,40 @@
+// Google Benchmark of one WCSPH time step on built-in cases; items/s = fluid particle-steps/s.
+// Pair interactions per second are reported as the counter "pairs/s".
+#include <benchmark/benchmark.h>
+
+#include "sphase/engine/dispatch.hpp"
+#include "sphase/engine/wcsph_solver.hpp"
+#include "sphase/io/case_config.hpp"
+
+namespace {
+
+using namespace sphase;
+
+void step_case(benchmark::State& state, const char* name, std::vector<std::string> sets) {
+  auto lc = io::load_case(io::resolve_case(name), sets);
+  dispatch(lc.config, [&]<int D, class K>() {
+    WcsphSolver<D, K> s(lc.config);
+    for (int i = 0; i < 3; ++i) s.step();  // warm up
+    std::uint64_t pairs = 0;
+    for (auto _ : state) {
+      s.step();
+      pairs += s.pair_count();
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * s.fluid().size()));
+    state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
+    state.counters["N_fluid"] = static_cast<double>(s.fluid().size());
+    return 0;
+  });
+}
+
+void BM_RayleighTaylor_60x120(benchmark::State& s) { step_case(s, "rayleigh_taylor", {}); }
+void BM_RayleighTaylor_120x240(benchmark::State& s) { step_case(s, "rayleigh_taylor", {"particles.resolution=120"}); }
+void BM_DamBreak3D(benchmark::State& s) { step_case(s, "dam_break_3d", {}); }
+
+BENCHMARK(BM_RayleighTaylor_60x120)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RayleighTaylor_120x240)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_DamBreak3D)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
