@@ -34,6 +34,9 @@ void check_derivative(const K& k) {
     const double fd = (k.value(r + e) - k.value(r - e)) / (2 * e);
     EXPECT_NEAR(k.derivative(r), fd, 1e-6 * std::abs(k.value(0)) / k.h) << K::name << " r/h=" << r / k.h;
   }
+  for (double r = 0.05 * k.h; r < 2 * k.h; r += 0.041 * k.h)
+    EXPECT_NEAR(k.derivative_over_r(r), k.derivative(r) / r, 1e-12 * std::abs(k.derivative_over_r(r)));
+  EXPECT_TRUE(std::isfinite(k.derivative_over_r(0.0)));
   EXPECT_EQ(k.value(2 * k.h), 0.0);
   EXPECT_EQ(k.derivative(2 * k.h), 0.0);
 }

@@ -144,6 +144,8 @@ class WcsphSolver {
       c_max_ = std::max(c_max_, eos_.back().sound_speed());
       nu_max_ = std::max(nu_max_, ph.viscosity / ph.density);
     }
+    for (std::size_t a = 0; a < mu_.size(); ++a)
+      for (std::size_t b = 0; b < mu_.size(); ++b) mu_pair_.push_back(ViscousHuAdams2006::pair_viscosity(mu_[a], mu_[b]));
     for (int d = 0; d < D; ++d) gravity_.g[d] = cfg_.gravity.empty() ? 0 : cfg_.gravity[d];
     gravity_.ramp_time = cfg_.gravity_ramp_time;
   }
@@ -316,14 +318,12 @@ class WcsphSolver {
       const VecD ui = v[i];
       fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) {
         if (r2 == 0) return;
-        const Real rr = std::sqrt(r2);
-        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * (kernel_.derivative(rr) / rr)), vol[j]);
+        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), vol[j]);
         ++np;
       });
       wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) {
         if (r2 == 0) return;
-        const Real rr = std::sqrt(r2);
-        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * (kernel_.derivative(rr) / rr)), volw[w]);
+        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
         ++np;
       });
       pairs += np;
@@ -356,25 +356,22 @@ class WcsphSolver {
     const std::int32_t* noslip = walls_.no_slip.data();
     VecD* force = fluid_.a.data();  // accumulates m_a a_a, turned into a_a at the end
 
-    auto fluid_pair = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) {
-      if (r2 == 0) return;
-      const Real rr = std::sqrt(r2);
-      const Real dwdr = kernel_.derivative(rr);
-      const VecD grad = r * (dwdr / rr);
+    // m_a a_a contribution of one pair; r·∇W = r² (dW/dr)/r.
+    auto fluid_force = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) -> VecD {
+      const Real f_over_r = kernel_.derivative_over_r(std::sqrt(r2));
+      const VecD grad = r * f_over_r;
       VecD f;
       if constexpr (Pressure == PressureTerm::DensityWeighted)
         f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad);
       else
         f = PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
-      f += ViscousHuAdams2006::pair_force(ViscousHuAdams2006::pair_viscosity(mu_[ph[i]], mu_[ph[j]]),
-                                          vol[i], vol[j], rr * dwdr, r2, eta2_, VecD(v[i] - v[j]));
-      force[i] += f;
+      f += ViscousHuAdams2006::pair_force(mu_pair_[static_cast<std::size_t>(ph[i]) * nph + static_cast<std::size_t>(ph[j])],
+                                          vol[i], vol[j], r2 * f_over_r, r2, eta2_, VecD(v[i] - v[j]));
+      return f;
     };
-    auto wall_pair = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) {
-      if (r2 == 0) return;
-      const Real rr = std::sqrt(r2);
-      const Real dwdr = kernel_.derivative(rr);
-      const VecD grad = r * (dwdr / rr);
+    auto wall_force = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) -> VecD {
+      const Real f_over_r = kernel_.derivative_over_r(std::sqrt(r2));
+      const VecD grad = r * f_over_r;
       const Real p_w = pw[w * nph + static_cast<std::size_t>(ph[i])];
       VecD f;
       if constexpr (Pressure == PressureTerm::DensityWeighted)
@@ -382,8 +379,14 @@ class WcsphSolver {
         f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p_w, eos_[ph[i]].density(p_w), volw[w], grad);
       else
         f = PressureHuAdams2006::pair_force(p[i], vol[i], p_w, volw[w], grad);
-      if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], vol[i], volw[w], rr * dwdr, r2, eta2_, VecD(v[i] - vg[w]));
-      force[i] += f;
+      if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], vol[i], volw[w], r2 * f_over_r, r2, eta2_, VecD(v[i] - vg[w]));
+      return f;
+    };
+    auto fluid_pair = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) {
+      if (r2 > 0) force[i] += fluid_force(i, j, r, r2);
+    };
+    auto wall_pair = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) {
+      if (r2 > 0) force[i] += wall_force(i, w, r, r2);
     };
     auto zero = [&](std::size_t i) { force[i] = VecD{}; };
     auto none = [](std::size_t) {};
@@ -392,9 +395,14 @@ class WcsphSolver {
     if (lists_valid_) {
       #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        zero(i);
-        fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) { fluid_pair(i, j, r, r2); });
-        wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) { wall_pair(i, w, r, r2); });
+        VecD acc{};  // local accumulator: no store per pair
+        fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) {
+          if (r2 > 0) acc += fluid_force(i, j, r, r2);
+        });
+        wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) {
+          if (r2 > 0) acc += wall_force(i, w, r, r2);
+        });
+        force[i] = acc;
         finish(i);
       }
     } else {
@@ -473,6 +481,7 @@ class WcsphSolver {
   Real support_, eta2_;
   std::vector<TaitEos> eos_;
   std::vector<Real> mu_;
+  std::vector<Real> mu_pair_;   // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0;
   Gravity<D> gravity_;
   Box<D> box_{};

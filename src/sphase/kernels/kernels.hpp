@@ -27,6 +27,13 @@ struct WendlandC2 {
     const Real t = 1 - 0.5 * q;
     return -5 * alpha * q * t * t * t * inv_h;
   }
+  /// (dW/dr) / r = −5 α (1 − q/2)^3 / h², finite at r = 0 and free of a division.
+  Real derivative_over_r(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= 2) return 0;
+    const Real t = 1 - 0.5 * q;
+    return -5 * alpha * t * t * t * inv_h * inv_h;
+  }
 };
 
 /// Wendland C4 with support 2h: W = α_D (1 − q/2)^6 (35/12 q² + 3q + 1),
@@ -50,6 +57,13 @@ struct WendlandC4 {
     if (q >= 2) return 0;
     const Real t = 1 - 0.5 * q, t2 = t * t;
     return -14.0 / 3.0 * alpha * q * (1 + 2.5 * q) * t2 * t2 * t * inv_h;
+  }
+  /// (dW/dr) / r, finite at r = 0.
+  Real derivative_over_r(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= 2) return 0;
+    const Real t = 1 - 0.5 * q, t2 = t * t;
+    return -14.0 / 3.0 * alpha * (1 + 2.5 * q) * t2 * t2 * t * inv_h * inv_h;
   }
 };
 
@@ -75,6 +89,14 @@ struct CubicSpline {
     if (q < 1) return alpha * (-3 * q + 2.25 * q * q) * inv_h;
     const Real t = 2 - q;
     return -0.75 * alpha * t * t * inv_h;
+  }
+  /// (dW/dr) / r; the cubic spline's derivative vanishes linearly at r = 0, so this is finite.
+  Real derivative_over_r(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= 2) return 0;
+    if (q < 1) return alpha * (-3 + 2.25 * q) * inv_h * inv_h;
+    const Real t = 2 - q;
+    return -0.75 * alpha * t * t * inv_h / r;
   }
 };
 

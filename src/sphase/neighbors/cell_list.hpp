@@ -88,11 +88,16 @@ class CellList {
       for (int oy = -1; oy <= 1; ++oy) {
         Real sy; int cy;
         if (!neighbour_cell(1, ci[1] + oy, cy, sy)) continue;
+        const std::size_t row = static_cast<std::size_t>(cy) * ncell_[0];
+        if (contiguous_x(ci[0])) {  // the three cells of the row are one index range
+          visit_range(row + std::max(ci[0] - 1, 0), row + std::min(ci[0] + 1, ncell_[0] - 1),
+                      Vec<D>{{xi[0], xi[1] - sy}}, xs, r2max, f);
+          continue;
+        }
         for (int ox = -1; ox <= 1; ++ox) {
           Real sx; int cx;
           if (!neighbour_cell(0, ci[0] + ox, cx, sx)) continue;
-          const std::size_t c = static_cast<std::size_t>(cy) * ncell_[0] + cx;
-          visit_cell(c, Vec<D>{{xi[0] - sx, xi[1] - sy}}, xs, r2max, f);
+          visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy}}, xs, r2max, f);
         }
       }
     } else {
@@ -102,11 +107,16 @@ class CellList {
         for (int oy = -1; oy <= 1; ++oy) {
           Real sy; int cy;
           if (!neighbour_cell(1, ci[1] + oy, cy, sy)) continue;
+          const std::size_t row = (static_cast<std::size_t>(cz) * ncell_[1] + cy) * ncell_[0];
+          if (contiguous_x(ci[0])) {
+            visit_range(row + std::max(ci[0] - 1, 0), row + std::min(ci[0] + 1, ncell_[0] - 1),
+                        Vec<D>{{xi[0], xi[1] - sy, xi[2] - sz}}, xs, r2max, f);
+            continue;
+          }
           for (int ox = -1; ox <= 1; ++ox) {
             Real sx; int cx;
             if (!neighbour_cell(0, ci[0] + ox, cx, sx)) continue;
-            const std::size_t c = (static_cast<std::size_t>(cz) * ncell_[1] + cy) * ncell_[0] + cx;
-            visit_cell(c, Vec<D>{{xi[0] - sx, xi[1] - sy, xi[2] - sz}}, xs, r2max, f);
+            visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy, xi[2] - sz}}, xs, r2max, f);
           }
         }
       }
@@ -126,6 +136,19 @@ class CellList {
     if (c < 0) { out = c + ncell_[d]; shift = -box_.length(d); }
     else { out = c - ncell_[d]; shift = box_.length(d); }
     return true;
+  }
+
+  // Along x the neighbouring cells are consecutive in memory unless a periodic wrap is needed.
+  bool contiguous_x(int cx) const { return !box_.periodic[0] || (cx >= 1 && cx + 1 < ncell_[0]); }
+
+  template <class F>
+  void visit_range(std::size_t c0, std::size_t c1, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F& f) const {
+    const std::uint32_t end = cell_start_[c1 + 1];
+    for (std::uint32_t j = cell_start_[c0]; j < end; ++j) {
+      const Vec<D> r = xq - xs[j];
+      const Real r2 = norm2(r);
+      if (r2 < r2max) f(j, r, r2);
+    }
   }
 
   template <class F>

@@ -31,7 +31,10 @@ class NeighborList {
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
       #pragma omp single
       store_.resize(static_cast<std::size_t>(nt));
-      auto& local = store_[static_cast<std::size_t>(t)];
+      // Work on a vector owned by this thread's stack frame: the vector headers in store_ share a
+      // cache line, and updating them on every push_back would serialise the threads.
+      std::vector<std::uint32_t> local;
+      local.swap(store_[static_cast<std::size_t>(t)]);
       local.clear();
       std::vector<std::size_t> start;
       const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
@@ -47,6 +50,7 @@ class NeighborList {
         on_done(q);
       }
       for (std::size_t q = lo; q < hi; ++q) begin_[q] = local.data() + start[q - lo];
+      store_[static_cast<std::size_t>(t)].swap(local);  // the data pointer survives the swap
     }
   }
 
