@@ -12,8 +12,9 @@ build: deps
 	@cmake --preset release >/dev/null
 	@cmake --build --preset release -j $(JOBS)
 
+# The default case (the paper's Rayleigh-Taylor at 60x120), compared with its reference and plotted.
 run: build
-	$(SPHASE) run --output output/rayleigh_taylor
+	$(SPHASE) validate rayleigh_taylor --output output/rayleigh_taylor
 
 test: build
 	ctest --preset release -j $(JOBS)

@@ -362,6 +362,7 @@ int run(const std::string& name, const std::filesystem::path& output, const std:
     Context ctx{name, output, sets};
     fs::create_directories(output);
     const auto checks = v.body(ctx);
+    std::printf("sphase: output in %s (open fluid.pvd in ParaView)\n", output.string().c_str());
     return print_checks(name, checks) ? 0 : 1;
   }
   std::string names;
