@@ -35,3 +35,15 @@ add_test(NAME cli_misspelt_key_is_error
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)
 set_tests_properties(cli_misspelt_key_is_error PROPERTIES LABELS unit)
+
+# Ctrl-C writes the current state and exits 130.
+add_test(NAME cli_interrupt_writes_state
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/interrupt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.cmake)
+set_tests_properties(cli_interrupt_writes_state PROPERTIES LABELS unit TIMEOUT 60)
+
+# An unstable run stops with a diagnostic and keeps its output.
+add_test(NAME cli_instability_is_reported
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/unstable
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_unstable.cmake)
+set_tests_properties(cli_instability_is_reported PROPERTIES LABELS unit TIMEOUT 60)

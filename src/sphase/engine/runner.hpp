@@ -86,7 +86,10 @@ class Runner {
         progress.update(s_.time(), s_.steps(), s_.dt(),
                         el > 0 ? double(s_.fluid().size()) * double(s_.steps() - first_step) / el : 0);
         if (io::interrupt_requested()) {
-          if (!at_out) output_now();
+          if (!at_out) {
+            if (!at_diag) write_diagnostics();
+            output_now();
+          }
           r.status = RunResult::Status::Interrupted;
           break;
         }

@@ -1,0 +1,20 @@
+# Ctrl-C (SIGINT) writes the current state into the series and exits with status 130.
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND timeout --preserve-status -s INT 3 ${SPHASE} run rayleigh_taylor --quiet
+                        --set time.end=1000 --set output.interval=500 --output ${WORK}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 130)
+  message(FATAL_ERROR "expected exit status 130 after SIGINT, got ${rc}\n${out}\n${err}")
+endif()
+file(READ ${WORK}/fluid.pvd pvd)
+string(REGEX MATCHALL "<DataSet" entries "${pvd}")
+list(LENGTH entries n)
+if(n LESS 2)
+  message(FATAL_ERROR "the interrupted state was not added to fluid.pvd (${n} entries)")
+endif()
+file(STRINGS ${WORK}/diagnostics.csv rows)
+list(LENGTH rows nrows)
+if(nrows LESS 3)
+  message(FATAL_ERROR "diagnostics.csv lacks the interrupted state's row")
+endif()
+message(STATUS "interrupt wrote the state and exited 130")
