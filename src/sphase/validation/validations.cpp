@@ -239,8 +239,8 @@ std::vector<Check> poiseuille(Context& ctx, const io::LoadedCase& lc) {
   write_meta(ctx.output, "profile", {{"title", cfg.name + ": velocity profile"},
                                      {"xlabel", "y"}, {"ylabel", "u_x"}});
   plot("profile", ctx.output);
-  std::printf("%s: transient profile compared at t=%.4g (0.25 of the decay time %.4g), steady at t=%.4g (%.1f decay times)\n",
-              ctx.name.c_str(), t_early_seen, tau, s.time(), s.time() / tau);
+  std::printf("%s: transient profile compared at t=%.4g (%.2f decay times, first output after %.2f), steady at t=%.4g (%.1f decay times)\n",
+              ctx.name.c_str(), t_early_seen, t_early_seen / tau, t_early / tau, s.time(), s.time() / tau);
   return {{"max_profile_error_over_umax_steady", err_final, 0.0, 0.01, false},
           {"max_profile_error_over_umax_transient", err_early, 0.0, 0.01, false}};
 }
