@@ -2,6 +2,7 @@
 // conservation of linear momentum by the pair terms.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 
 #include "sphase/engine/wcsph_solver.hpp"
@@ -195,5 +196,42 @@ TEST(WcsphSolver, UndisturbedLatticeHasReferenceDensity) {
     // it to round-off.
     EXPECT_NEAR(s.fluid().a[i][0], 0.0, 1e-7);
     EXPECT_NEAR(s.fluid().a[i][1], 0.0, 1e-7);
+  }
+}
+
+TEST(WcsphSolver, VerletSkinGivesTheSameMotionAsRebuildingEveryStep) {
+  // Moving two-phase cloud in a periodic box, no walls: 300 steps with a skin of 0.3
+  // support (lists reused between rebuilds) against skin 0 (rebuilt every step).
+  const double dx = 0.05;
+  SimulationConfig c = two_phase_open_box(dx);
+  for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  cases::FluidLattice<2> fl;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5 + 0.1 * u(rng)) * dx, (j + 0.5 + 0.1 * u(rng)) * dx}});
+      fl.phase.push_back((i + j) % 3 == 0 ? 1 : 0);
+    }
+  std::vector<Vec<2>> v0(fl.x.size());
+  for (auto& v : v0) v = Vec<2>{{2 * u(rng), 2 * u(rng)}};
+  auto run = [&](double skin) {
+    SimulationConfig cs = c;
+    cs.neighbor_skin = skin;
+    auto s = std::make_unique<WcsphSolver<2, WendlandC2<2>>>(cs, fl, cases::WallLattice<2>{});
+    for (std::size_t i = 0; i < s->fluid().size(); ++i) s->fluid().v[i] = v0[static_cast<std::size_t>(s->fluid().id[i])];
+    s->evaluate();
+    for (int k = 0; k < 300; ++k) s->step();
+    return s;
+  };
+  const auto a = run(0.3), b = run(0.0);
+  EXPECT_GT(a->list_builds(), 1);                  // lists were rebuilt during the run
+  EXPECT_LT(a->list_builds(), b->list_builds());  // and reused in between
+  std::vector<Vec<2>> xa(a->fluid().size()), xb(b->fluid().size());
+  for (std::size_t i = 0; i < xa.size(); ++i) xa[static_cast<std::size_t>(a->fluid().id[i])] = a->fluid().x[i];
+  for (std::size_t i = 0; i < xb.size(); ++i) xb[static_cast<std::size_t>(b->fluid().id[i])] = b->fluid().x[i];
+  for (std::size_t i = 0; i < xa.size(); ++i) {
+    EXPECT_NEAR(xa[i][0], xb[i][0], 1e-9);
+    EXPECT_NEAR(xa[i][1], xb[i][1], 1e-9);
   }
 }

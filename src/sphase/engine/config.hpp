@@ -45,6 +45,7 @@ struct SimulationConfig {
   KernelKind kernel = KernelKind::WendlandC2;
   DensityMethod density = DensityMethod::Summation;
   PressureTerm pressure_term = PressureTerm::HuAdams2006;
+  Real neighbor_skin = 0.15;  // Verlet-list skin as a fraction of the kernel support [-]
 
   std::vector<PhaseConfig> phases;
   int reference_phase = 0;       // phase whose sound speed is given

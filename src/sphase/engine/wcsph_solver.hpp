@@ -96,6 +96,8 @@ class WcsphSolver {
   StepLimit step_limit() const { return limit_; }
   /// Fluid–fluid and fluid–wall pairs visited in the last force evaluation (all passes).
   std::uint64_t pair_count() const { return pairs_; }
+  /// Number of neighbour-list rebuilds so far.
+  long list_builds() const { return list_builds_; }
   Real max_sound_speed() const { return c_max_; }
 
   const FluidSet<D>& fluid() const { return fluid_; }
@@ -122,7 +124,7 @@ class WcsphSolver {
 
   /// Recomputes density, pressure, wall fields and accelerations at the current positions.
   void evaluate() {
-    sort_particles();
+    update_neighbour_lists();
     if (cfg_.density == DensityMethod::Summation) number_density_pass();
     else state_from_density();
     wall_pass();
@@ -156,9 +158,15 @@ class WcsphSolver {
       box_.hi[d] = cfg_.domain_max[d];
       box_.periodic[d] = cfg_.boundary[d][0] == BoundaryKind::Periodic;
     }
-    const Real margin = (cases::wall_layer_count(cfg_) + 1) * cfg_.dx + support_;
-    fluid_cells_.configure(box_, support_, margin);
-    wall_cells_.configure(box_, support_, margin);
+    // The skin shrinks where a short periodic axis could not hold three cells of support + skin
+    // (with no skin left the lists are rebuilt every step).
+    list_radius_ = support_ * (1 + cfg_.neighbor_skin);
+    for (int d = 0; d < D; ++d)
+      if (box_.periodic[d]) list_radius_ = std::max(support_, std::min(list_radius_, box_.length(d) / 3));
+    skin_ = list_radius_ - support_;
+    const Real margin = (cases::wall_layer_count(cfg_) + 1) * cfg_.dx + list_radius_;
+    fluid_cells_.configure(box_, list_radius_, margin);
+    wall_cells_.configure(box_, list_radius_, margin);
   }
 
   /// Number density Σ_b W_ab of a particle inside a full lattice of spacing dx.
@@ -222,8 +230,18 @@ class WcsphSolver {
     }
   }
 
-  void sort_particles() {
-    lists_valid_ = false;  // positions changed since the lists were built
+  // Verlet lists: neighbours within the support plus a skin, rebuilt (with the sort by cell)
+  // only when some particle has moved more than half the skin since the last build, so that
+  // no pair within the support can be missing. The cell size is the support plus the skin,
+  // which keeps the cell list valid for support-radius queries (walls, diagnostics) meanwhile.
+  void update_neighbour_lists() {
+    if (lists_built_) {
+      Real max_d2 = 0;
+      const std::size_t n = fluid_.size();
+      #pragma omp parallel for schedule(static) reduction(max : max_d2)
+      for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, norm2(min_image(fluid_.x[i] - x_at_build_[i])));
+      if (4 * max_d2 <= skin_ * skin_) return;
+    }
     const auto& order = fluid_cells_.build(fluid_.x);
     bool identity = true;
     for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
@@ -231,30 +249,48 @@ class WcsphSolver {
       fluid_.reorder(order);
       fluid_cells_.build(fluid_.x);
     }
+    const auto none = [](std::size_t) {};
+    const auto none4 = [](std::size_t, std::uint32_t, const VecD&, Real) {};
+    fluid_nbrs_.build(fluid_.x, fluid_cells_, fluid_.x, list_radius_, box_, none, none4, none);
+    wall_nbrs_.build(fluid_.x, wall_cells_, walls_.x, list_radius_, box_, none, none4, none);
+    x_at_build_ = fluid_.x;
+    lists_built_ = true;
+    ++list_builds_;
   }
 
-  // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14); builds the
-  // neighbour lists that the force pass then reuses at the same positions.
+  VecD min_image(VecD r) const {
+    for (int d = 0; d < D; ++d) {
+      if (!box_.periodic[d]) continue;
+      const Real L = box_.length(d);
+      if (r[d] > 0.5 * L) r[d] -= L;
+      else if (r[d] < -0.5 * L) r[d] += L;
+    }
+    return r;
+  }
+
+  // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14), self included.
   void number_density_pass() {
+    const std::size_t n = fluid_.size();
     const auto& x = fluid_.x;
-    Real* sigma = fluid_.rho.data();  // accumulated here, turned into ρ below
-    fluid_nbrs_.build(x, fluid_cells_, x, support_, box_, [&](std::size_t q) { sigma[q] = 0; },
-        [&](std::size_t q, std::uint32_t, const VecD&, Real r2) {
-          sigma[q] += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
-        },
-        [](std::size_t) {});
-    wall_nbrs_.build(x, wall_cells_, walls_.x, support_, box_, [](std::size_t) {},
-        [&](std::size_t q, std::uint32_t, const VecD&, Real r2) {
-          sigma[q] += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
-        },
-        [&](std::size_t q) {
-          const Real sg = sigma[q];
-          fluid_.rho[q] = NumberDensityHuAdams2006::density(fluid_.mass[q], sg);
-          fluid_.vol[q] = NumberDensityHuAdams2006::volume(sg);
-          fluid_.p[q] = eos_[fluid_.phase[q]].pressure(fluid_.rho[q]);
-        });
-    lists_valid_ = true;
-    pairs_ = fluid_nbrs_.pair_count() + wall_nbrs_.pair_count();
+    const auto& xw = walls_.x;
+    const Real r2max = support_ * support_;
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      Real sigma = 0;
+      std::uint64_t np = 0;
+      auto add = [&](std::uint32_t, const VecD&, Real r2) {
+        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
+        ++np;
+      };
+      fluid_nbrs_.for_each(i, x[i], x, r2max, add);
+      wall_nbrs_.for_each(i, x[i], xw, r2max, add);
+      pairs += np;
+      fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
+      fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+    }
+    pairs_ = pairs;
   }
 
   void state_from_density() {
@@ -264,7 +300,7 @@ class WcsphSolver {
       fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
       fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
     }
-    pairs_ = continuity_pairs_;
+    pairs_ = continuity_pairs_;  // the density-rate pass of this step
   }
 
   /// Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
@@ -309,19 +345,20 @@ class WcsphSolver {
     const Real* vol = fluid_.vol.data();
     const VecD* vw = walls_.v_wall.data();
     const Real* volw = walls_.vol.data();
-    SPHASE_REQUIRE(lists_valid_, "internal: neighbour lists are stale");
+    SPHASE_REQUIRE(lists_built_, "internal: neighbour lists not built");
+    const Real r2max = support_ * support_;
     std::uint64_t pairs = 0;
     #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
       Real div = 0;
       std::uint64_t np = 0;
       const VecD ui = v[i];
-      fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) {
+      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
         if (r2 == 0) return;
         div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), vol[j]);
         ++np;
       });
-      wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) {
+      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
         if (r2 == 0) return;
         div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
         ++np;
@@ -335,8 +372,7 @@ class WcsphSolver {
  private:
 
   // Pressure (eq. 15 or the density-weighted form) and viscous (eq. 16) forces from fluid and
-  // wall neighbours, then a = F/m + g (− settling damping). Reuses the neighbour lists when they
-  // are valid for these positions (summation), builds them otherwise (continuity).
+  // wall neighbours, then a = F/m + g (− settling damping).
   template <PressureTerm Pressure>
   void force_pass() {
     const std::size_t n = fluid_.size();
@@ -354,7 +390,7 @@ class WcsphSolver {
     const std::size_t nph = eos_.size();
     const Real* volw = walls_.vol.data();
     const std::int32_t* noslip = walls_.no_slip.data();
-    VecD* force = fluid_.a.data();  // accumulates m_a a_a, turned into a_a at the end
+    VecD* force = fluid_.a.data();
 
     // m_a a_a contribution of one pair; r·∇W = r² (dW/dr)/r.
     auto fluid_force = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) -> VecD {
@@ -382,35 +418,24 @@ class WcsphSolver {
       if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], vol[i], volw[w], r2 * f_over_r, r2, eta2_, VecD(v[i] - vg[w]));
       return f;
     };
-    auto fluid_pair = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) {
-      if (r2 > 0) force[i] += fluid_force(i, j, r, r2);
-    };
-    auto wall_pair = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) {
-      if (r2 > 0) force[i] += wall_force(i, w, r, r2);
-    };
-    auto zero = [&](std::size_t i) { force[i] = VecD{}; };
-    auto none = [](std::size_t) {};
-    auto finish = [&](std::size_t i) { force[i] = force[i] / fluid_.mass[i] + body - damping * v[i]; };
-
-    if (lists_valid_) {
-      #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        VecD acc{};  // local accumulator: no store per pair
-        fluid_nbrs_.for_each(i, x[i], x, [&](std::uint32_t j, const VecD& r, Real r2) {
-          if (r2 > 0) acc += fluid_force(i, j, r, r2);
-        });
-        wall_nbrs_.for_each(i, x[i], xw, [&](std::uint32_t w, const VecD& r, Real r2) {
-          if (r2 > 0) acc += wall_force(i, w, r, r2);
-        });
-        force[i] = acc;
-        finish(i);
-      }
-    } else {
-      fluid_nbrs_.build(x, fluid_cells_, x, support_, box_, zero, fluid_pair, none);
-      wall_nbrs_.build(x, wall_cells_, xw, support_, box_, none, wall_pair, finish);
-      lists_valid_ = true;
+    const Real r2max = support_ * support_;
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      VecD acc{};  // local accumulator: no store per pair
+      std::uint64_t np = 0;
+      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
+        if (r2 > 0) acc += fluid_force(i, j, r, r2);
+        ++np;
+      });
+      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
+        if (r2 > 0) acc += wall_force(i, w, r, r2);
+        ++np;
+      });
+      pairs += np;
+      force[i] = acc / fluid_.mass[i] + body - damping * v[i];
     }
-    pairs_ += fluid_nbrs_.pair_count() + wall_nbrs_.pair_count();
+    pairs_ += pairs;
   }
 
   Real compute_dt() {
@@ -493,8 +518,11 @@ class WcsphSolver {
   StepLimit limit_ = StepLimit::Acoustic;
   std::uint64_t pairs_ = 0, continuity_pairs_ = 0;
   std::vector<Real> wall_phase_pressure_;   // [wall * n_phases + phase]
-  NeighborList<D> fluid_nbrs_, wall_nbrs_;  // fluid→fluid and fluid→wall, valid while lists_valid_
-  bool lists_valid_ = false;
+  NeighborList<D> fluid_nbrs_, wall_nbrs_;  // fluid→fluid and fluid→wall within list_radius_
+  std::vector<VecD> x_at_build_;            // positions when the lists were built
+  bool lists_built_ = false;
+  long list_builds_ = 0;
+  Real skin_ = 0, list_radius_ = 0;
 };
 
 }  // namespace sphase

@@ -101,6 +101,7 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.density = density == "summation" ? DensityMethod::Summation : DensityMethod::Continuity;
   const std::string pterm = part.choice("pressure_term", {"hu_adams2006", "density_weighted"}, std::string("hu_adams2006"));
   c.pressure_term = pterm == "hu_adams2006" ? PressureTerm::HuAdams2006 : PressureTerm::DensityWeighted;
+  c.neighbor_skin = part.real("neighbor_skin", 0.15, Range::between(0.0, 1.0));
 
   // Phases, in file order.
   std::map<std::string, int> phase_index;

@@ -1,7 +1,6 @@
 #pragma once
-// Neighbour lists built once per step from the cell list and reused by the other passes at the
-// same positions: the second pass then visits only true neighbours (no cell overhead, no
-// rejected candidates). Storage is per thread, for the static partition of particles the
+// Neighbour (Verlet) lists built from the cell list with a radius of the kernel support plus a
+// skin, and reused by every pass until the particles have moved too far. Storage is per thread, for the static partition of particles the
 // passes use, so building it needs no synchronisation.
 #include <omp.h>
 
@@ -54,9 +53,10 @@ class NeighborList {
     }
   }
 
-  /// Calls f(j, r_qj, r²) for the recorded neighbours of q, with the nearest periodic image.
+  /// Calls f(j, r_qj, r²) for the recorded neighbours of q closer than √r2max, with the nearest
+  /// periodic image.
   template <class F>
-  void for_each(std::size_t q, const Vec<D>& xq, const std::vector<Vec<D>>& xs, F&& f) const {
+  void for_each(std::size_t q, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F&& f) const {
     const std::uint32_t* js = begin_[q];
     const std::uint32_t c = count_[q];
     for (std::uint32_t k = 0; k < c; ++k) {
@@ -67,7 +67,8 @@ class NeighborList {
         if (r[d] > half_[d]) r[d] -= box_.length(d);
         else if (r[d] < -half_[d]) r[d] += box_.length(d);
       }
-      f(j, r, norm2(r));
+      const Real r2 = norm2(r);
+      if (r2 < r2max) f(j, r, r2);
     }
   }
 
