@@ -85,11 +85,6 @@ std::array<long, D> lattice_counts(const SimulationConfig& cfg) {
 }
 
 template <int D>
-bool region_contains(const RegionConfig& region, const Vec<D>& x) {
-  return CompiledRegion<D>(region).contains(x);
-}
-
-template <int D>
 FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
   const auto n = lattice_counts<D>(cfg);
   std::vector<CompiledRegion<D>> regions;
@@ -143,7 +138,6 @@ WallLattice<D> fill_walls(const SimulationConfig& cfg) {
 
 #define SPHASE_INSTANTIATE(D)                                                        \
   template std::array<long, D> lattice_counts<D>(const SimulationConfig&);           \
-  template bool region_contains<D>(const RegionConfig&, const Vec<D>&);              \
   template FluidLattice<D> fill_fluid<D>(const SimulationConfig&);                   \
   template WallLattice<D> fill_walls<D>(const SimulationConfig&);
 SPHASE_INSTANTIATE(2)

@@ -37,8 +37,4 @@ int wall_layer_count(const SimulationConfig& cfg);
 template <int D>
 WallLattice<D> fill_walls(const SimulationConfig& cfg);
 
-/// True when point x is inside the region (exposed for tests).
-template <int D>
-bool region_contains(const RegionConfig& region, const Vec<D>& x);
-
 }  // namespace sphase::cases

@@ -115,13 +115,6 @@ class WcsphSolver {
     if (time_ + dt_ > t_target && t_target > time_) dt_ = t_target - time_;
   }
 
-  /// Restores a saved state (checkpoint restart); recomputes the derived fields.
-  void restore(Real time, long step, Real dt) {
-    time_ = time; step_ = step;
-    evaluate();
-    dt_ = dt;
-  }
-
   /// Recomputes density, pressure, wall fields and accelerations at the current positions.
   void evaluate() {
     update_neighbour_lists();

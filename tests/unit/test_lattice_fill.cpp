@@ -1,0 +1,101 @@
+// Geometry builders: regions (box, ball, below/above a surface, union; later ones override),
+// wall layers covering the kernel support, corners, periodic sides without walls.
+#include <gtest/gtest.h>
+
+#include "sphase/cases/lattice_fill.hpp"
+#include "sphase/core/error.hpp"
+
+using namespace sphase;
+
+namespace {
+
+SimulationConfig unit_square(double dx) {
+  SimulationConfig c;
+  c.dim = 2;
+  c.domain_min = {0, 0};
+  c.domain_max = {1, 2};
+  for (auto& b : c.boundary) b = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.dx = dx;
+  c.h_over_dx = 2.0;
+  return c;
+}
+
+RegionConfig box(int phase, std::vector<double> lo, std::vector<double> hi) {
+  RegionConfig r;
+  r.shape = RegionConfig::Shape::Box;
+  r.phase = phase;
+  r.min = std::move(lo);
+  r.max = std::move(hi);
+  return r;
+}
+
+}  // namespace
+
+TEST(LatticeFill, LaterRegionsOverrideEarlierOnes) {
+  SimulationConfig c = unit_square(0.1);
+  RegionConfig above;
+  above.shape = RegionConfig::Shape::Above;
+  above.phase = 1;
+  above.height = "1 - 0.15*sin(2*pi*x)";
+  c.regions = {box(0, {0, 0}, {1, 2}), above};
+  const auto f = cases::fill_fluid<2>(c);
+  ASSERT_EQ(f.x.size(), 200u);  // 10 × 20 lattice points, all filled
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    const double x = f.x[i][0], y = f.x[i][1];
+    EXPECT_EQ(f.phase[i], y > 1 - 0.15 * std::sin(2 * pi * x) ? 1 : 0) << x << ' ' << y;
+  }
+}
+
+TEST(LatticeFill, BallAndUnion) {
+  SimulationConfig c = unit_square(0.05);
+  RegionConfig ball;
+  ball.shape = RegionConfig::Shape::Ball;
+  ball.centre = {0.5, 0.5};
+  ball.radius = 0.2;
+  RegionConfig u;
+  u.shape = RegionConfig::Shape::Union;
+  u.phase = 1;
+  u.parts = {ball, box(0, {0, 1.5}, {1, 2})};
+  c.regions = {u};  // only the union is filled: the rest stays empty
+  const auto f = cases::fill_fluid<2>(c);
+  long in_ball = 0, in_box = 0;
+  for (const auto& x : f.x) {
+    if (std::hypot(x[0] - 0.5, x[1] - 0.5) <= 0.2) ++in_ball;
+    else if (x[1] >= 1.5) ++in_box;
+    else ADD_FAILURE() << "point outside the union";
+  }
+  EXPECT_EQ(in_box, 20 * 10);
+  EXPECT_NEAR(in_ball * 0.05 * 0.05, pi * 0.04, 0.01);  // area of the disc
+}
+
+TEST(LatticeFill, WallLayersCoverTheSupportIncludingCorners) {
+  SimulationConfig c = unit_square(0.1);  // support 2h = 0.4 → 4 layers
+  EXPECT_EQ(cases::wall_layer_count(c), 4);
+  const auto w = cases::fill_walls<2>(c);
+  // (10 + 8) × (20 + 8) lattice minus the 10 × 20 interior.
+  EXPECT_EQ(w.x.size(), 18u * 28u - 200u);
+  for (const auto& x : w.x) {
+    const bool outside = x[0] < 0 || x[0] > 1 || x[1] < 0 || x[1] > 2;
+    EXPECT_TRUE(outside);
+    EXPECT_GE(x[0], -0.4);
+    EXPECT_LE(x[1], 2.4);
+  }
+}
+
+TEST(LatticeFill, PeriodicAndOpenSidesGetNoWalls) {
+  SimulationConfig c = unit_square(0.1);
+  c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.boundary[1] = {BoundaryKind::FreeSlip, BoundaryKind::Open};
+  const auto w = cases::fill_walls<2>(c);
+  EXPECT_EQ(w.x.size(), 10u * 4u);  // bottom only
+  for (std::size_t i = 0; i < w.x.size(); ++i) {
+    EXPECT_LT(w.x[i][1], 0);
+    EXPECT_EQ(w.no_slip[i], 0);
+  }
+}
+
+TEST(LatticeFill, DomainMustBeWholeSpacings) {
+  SimulationConfig c = unit_square(0.3);
+  c.regions = {box(0, {0, 0}, {1, 2})};
+  EXPECT_THROW(cases::fill_fluid<2>(c), Error);
+}
