@@ -94,6 +94,13 @@ SimulationConfig read_case(CaseDocument& doc) {
               "give exactly one of 'spacing' (particle spacing, m) or 'resolution' (particles along x)");
   if (has_spacing) c.dx = part.real("spacing", {}, Range::positive());
   else c.dx = (c.domain_max[0] - c.domain_min[0]) / static_cast<double>(part.integer("resolution", {}, Range::at_least(1)));
+  for (int d = 0; d < c.dim; ++d) {
+    const double cells = (c.domain_max[d] - c.domain_min[d]) / c.dx;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * std::max(1.0, cells))
+      dom.fail("max", std::string("the domain length along ") + axis_name(d) + " (" +
+                          std::to_string(c.domain_max[d] - c.domain_min[d]) + ") is not a whole number of particle spacings (dx = " +
+                          std::to_string(c.dx) + ", " + std::to_string(cells) + " spacings)");
+  }
   c.h_over_dx = part.real("smoothing_length_ratio", 1.5, Range::between(0.5, 4.0));
   const std::string kernel = part.choice("kernel", {"wendland_c2", "wendland_c4", "cubic_spline"}, std::string("wendland_c2"));
   c.kernel = kernel == "wendland_c2" ? KernelKind::WendlandC2 : (kernel == "wendland_c4" ? KernelKind::WendlandC4 : KernelKind::CubicSpline);
