@@ -1,0 +1,53 @@
+// Sorting reorders every field of a particle set together; gravity ramps smoothly.
+#include <gtest/gtest.h>
+
+#include "sphase/core/particle_set.hpp"
+#include "sphase/physics/body_force/gravity.hpp"
+
+using namespace sphase;
+
+TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
+  FluidSet<2> f;
+  f.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double k = static_cast<double>(i);
+    f.x[i] = Vec<2>{{k, -k}};
+    f.v[i] = Vec<2>{{10 * k, 0}};
+    f.a[i] = Vec<2>{{0, 20 * k}};
+    f.mass[i] = 1 + k;
+    f.rho[i] = 2 + k;
+    f.drho[i] = 3 + k;
+    f.vol[i] = 4 + k;
+    f.p[i] = 5 + k;
+    f.phase[i] = static_cast<std::int32_t>(i % 2);
+    f.id[i] = static_cast<std::int64_t>(100 + i);
+  }
+  f.reorder({2, 0, 3, 1});
+  const std::size_t old_of[4] = {2, 0, 3, 1};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double o = static_cast<double>(old_of[k]);
+    EXPECT_EQ(f.x[k][0], o);
+    EXPECT_EQ(f.v[k][0], 10 * o);
+    EXPECT_EQ(f.a[k][1], 20 * o);
+    EXPECT_EQ(f.mass[k], 1 + o);
+    EXPECT_EQ(f.rho[k], 2 + o);
+    EXPECT_EQ(f.drho[k], 3 + o);
+    EXPECT_EQ(f.vol[k], 4 + o);
+    EXPECT_EQ(f.p[k], 5 + o);
+    EXPECT_EQ(f.phase[k], static_cast<std::int32_t>(old_of[k] % 2));
+    EXPECT_EQ(f.id[k], static_cast<std::int64_t>(100 + old_of[k]));
+  }
+  int fields = 0;
+  f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
+  EXPECT_EQ(fields, 10);  // the test covers every declared field
+}
+
+TEST(Gravity, RampsFromZeroToFullValue) {
+  Gravity<2> g{Vec<2>{{0, -9.81}}, 2.0};
+  EXPECT_EQ(g.at(0)[1], 0.0);
+  EXPECT_NEAR(g.at(1.0)[1], -9.81 * 0.5, 1e-12);  // ½(1 − cos(π/2))
+  EXPECT_EQ(g.at(2.0)[1], -9.81);
+  EXPECT_EQ(g.at(5.0)[1], -9.81);
+  Gravity<2> no_ramp{Vec<2>{{1, 2}}, 0.0};
+  EXPECT_EQ(no_ramp.at(0)[0], 1.0);
+}
