@@ -16,7 +16,14 @@ struct TaitEos {
   Real p0;          // reference pressure p0 = ρ0 c² / γ, shared by all phases [Pa]
   Real p_background;  // background pressure added to every phase [Pa]
 
-  Real pressure(Real rho) const { return p0 * (std::pow(rho / rho0, gamma) - 1) + p_background; }
+  Real pressure(Real rho) const {
+    const Real x = rho / rho0;
+    if (gamma == 7) {  // the liquid exponent: by multiplication, pow() is the slow path
+      const Real x2 = x * x;
+      return p0 * (x * x2 * x2 * x2 - 1) + p_background;
+    }
+    return p0 * (std::pow(x, gamma) - 1) + p_background;
+  }
   /// Inverse of pressure(): the density at which the phase has pressure p (0 below the
   /// pressure of zero density, p_bg − p0).
   Real density(Real p) const { return rho0 * std::pow(std::max((p - p_background) / p0 + 1, Real(0)), 1 / gamma); }
