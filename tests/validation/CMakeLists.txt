@@ -13,6 +13,7 @@ sphase_add_validation(hydrostatic_free_surface 900 validation)
 sphase_add_validation(poiseuille_re0.1 600 validation)
 sphase_add_validation(poiseuille_re10 600 validation)
 sphase_add_validation(rayleigh_taylor 1200 validation)
+sphase_add_validation(rayleigh_taylor_growth 600 validation)
 sphase_add_validation(smoke_3d 300 validation)
 # Known to fail at present (spurious gas currents at the 1000:1 interface, then blow-up after the
 # settling phase; see docs/validation.md). Kept out of CI under the `slow` label until fixed.

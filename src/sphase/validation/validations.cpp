@@ -309,6 +309,69 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// 3b. Rayleigh–Taylor early growth against linear theory, σ = √(A g k + ν²k⁴) − νk²,
+// A = (ρ_heavy − ρ_light)/(ρ_heavy + ρ_light), k = 2π/λ. The case's interface amplitude is
+// replaced by a small one (0.02, ka = 0.13); the amplitude a(t) = (max − min)/2 of the
+// colour-0.5 contour's height over the interior is fitted to the linear solution of the
+// initial-value problem from rest, a(t) = a(0) cosh(σ t), up to t = 1.2 (ka < 0.25).
+template <int D, class K>
+std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
+  if constexpr (D != 2) {
+    throw Error("the Rayleigh-Taylor growth validation is 2-D");
+  } else {
+    SimulationConfig cfg = lc.config;
+    SPHASE_REQUIRE(cfg.regions.size() == 2, "expects the rayleigh_taylor case (two regions)");
+    const double a0 = 0.02;
+    cfg.regions[1].height = "1 - " + std::to_string(a0) + "*sin(2*pi*x)";
+    cfg.t_end = 1.2;
+    cfg.output_interval = 0.1;
+    const double rho_l = cfg.phases[0].density, rho_h = cfg.phases[1].density;
+    const double At = (rho_h - rho_l) / (rho_h + rho_l);
+    const double g = std::abs(cfg.gravity[1]);
+    const double nu = cfg.phases[0].viscosity / cfg.phases[0].density;
+    const double k = 2 * pi / (cfg.domain_max[0] - cfg.domain_min[0]);
+    const double sigma_theory = std::sqrt(At * g * k + nu * nu * k * k * k * k) - nu * k * k;
+    WcsphSolver<2, K> s(cfg);
+    std::vector<std::vector<double>> series;
+    RunOptions opt{ctx.output, false, true, lc.resolved_toml};
+    Runner<2, K> runner(s, opt);
+    runner.run([&](const WcsphSolver<2, K>& sv) {
+      const auto segs = colour_contour(sv.fluid(), sv.fluid_cells(), sv.kernel(), 1, sv.box(), 0.5 * cfg.dx);
+      double ymin = 1e30, ymax = -1e30;
+      for (const auto& sg : segs)
+        for (const auto& p : {sg.a, sg.b})
+          if (p[0] > 0.1 && p[0] < 0.9 && p[1] > 0.5 && p[1] < 1.5) { ymin = std::min(ymin, p[1]); ymax = std::max(ymax, p[1]); }
+      series.push_back({sv.time(), 0.5 * (ymax - ymin)});
+    });
+    // Least squares of log a(t) − log(a(0) cosh(σ t)) over the run, by a fine scan of σ.
+    const double amp0 = series.front()[1];
+    auto misfit = [&](double sg) {
+      double e = 0;
+      for (const auto& r : series)
+        if (r[0] > 0 && r[1] > 0) {
+          const double d = std::log(r[1]) - std::log(amp0 * std::cosh(sg * r[0]));
+          e += d * d;
+        }
+      return e;
+    };
+    double sigma = 0, best = 1e300;
+    for (double sg = 0.01; sg < 4; sg += 1e-4)
+      if (const double e = misfit(sg); e < best) { best = e; sigma = sg; }
+    std::vector<std::vector<double>> rows, ref;
+    for (const auto& r : series) {
+      rows.push_back({r[0], r[1]});
+      ref.push_back({r[0], amp0 * std::cosh(sigma_theory * r[0])});
+    }
+    write_csv(ctx.output / "series.csv", "t,amplitude", rows);
+    write_csv(ctx.output / "series_reference.csv", "t,amplitude", ref);
+    write_meta(ctx.output, "series", {{"title", "Rayleigh-Taylor amplitude: sphase vs linear theory a(0) cosh(sigma t)"}});
+    plot("timeseries", ctx.output);
+    std::printf("%s: linear theory sigma = %.4f (A = %.4f, k = %.4f, nu = %.5g)\n", ctx.name.c_str(), sigma_theory, At, k, nu);
+    return {{"growth_rate_sigma", sigma, sigma_theory, 0.10, true}};
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // 4. 3-D smoke: a few steps run, stay finite and conserve mass.
 template <int D, class K>
 std::vector<Check> smoke(Context& ctx, const io::LoadedCase& lc) {
@@ -343,6 +406,8 @@ const std::vector<Validation>& registry() {
        dispatch_case("poiseuille_re10", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return poiseuille<D, K>(c, lc); })},
       {"rayleigh_taylor", "the paper's Rayleigh-Taylor case: mass and interface vs Grenier et al. (2009) at t=1,3,5",
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor<D, K>(c, lc); })},
+      {"rayleigh_taylor_growth", "Rayleigh-Taylor small-amplitude growth rate against linear theory (within 10 %)",
+       dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor_growth<D, K>(c, lc); })},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };
