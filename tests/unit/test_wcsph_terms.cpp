@@ -38,6 +38,19 @@ SimulationConfig two_phase_open_box(double dx) {
   return c;
 }
 
+// 20 × 20 lattice of spacing dx, each point jittered by up to `jitter` dx, phase by `phase_of(i, j)`.
+template <class PhaseOf>
+cases::FluidLattice<2> jittered_lattice(double dx, double jitter, std::mt19937& rng, PhaseOf phase_of) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  cases::FluidLattice<2> fl;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5 + jitter * u(rng)) * dx, (j + 0.5 + jitter * u(rng)) * dx}});
+      fl.phase.push_back(phase_of(i, j));
+    }
+  return fl;
+}
+
 }  // namespace
 
 TEST(TaitEos, PressureDensityRoundTripAndSoundSpeed) {
@@ -159,12 +172,7 @@ TEST(WcsphSolver, PairTermsConserveLinearMomentum) {
   for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
-  cases::FluidLattice<2> fl;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 20; ++j) {
-      fl.x.push_back(Vec<2>{{(i + 0.5 + 0.2 * u(rng)) * dx, (j + 0.5 + 0.2 * u(rng)) * dx}});
-      fl.phase.push_back(j < 10 ? 0 : 1);
-    }
+  const auto fl = jittered_lattice(dx, 0.2, rng, [](int, int j) { return j < 10 ? 0 : 1; });
   WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
   auto& f = s.fluid();
   for (std::size_t i = 0; i < f.size(); ++i) f.v[i] = Vec<2>{{u(rng), u(rng)}};
@@ -207,12 +215,7 @@ TEST(WcsphSolver, VerletSkinGivesTheSameMotionAsRebuildingEveryStep) {
   for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  cases::FluidLattice<2> fl;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 20; ++j) {
-      fl.x.push_back(Vec<2>{{(i + 0.5 + 0.1 * u(rng)) * dx, (j + 0.5 + 0.1 * u(rng)) * dx}});
-      fl.phase.push_back((i + j) % 3 == 0 ? 1 : 0);
-    }
+  const auto fl = jittered_lattice(dx, 0.1, rng, [](int i, int j) { return (i + j) % 3 == 0 ? 1 : 0; });
   std::vector<Vec<2>> v0(fl.x.size());
   for (auto& v : v0) v = Vec<2>{{2 * u(rng), 2 * u(rng)}};
   auto run = [&](double skin) {

@@ -115,6 +115,39 @@ class WcsphSolver {
     if (time_ + dt_ > t_target && t_target > time_) dt_ = t_target - time_;
   }
 
+  /// dρ_a/dt of the continuity form (eq. 11) at the current positions and velocities.
+  void compute_density_rate() {
+    const std::size_t n = fluid_.size();
+    const auto& x = fluid_.x;
+    const auto& xw = walls_.x;
+    const VecD* v = fluid_.v.data();
+    const Real* vol = fluid_.vol.data();
+    const VecD* vw = walls_.v_wall.data();
+    const Real* volw = walls_.vol.data();
+    SPHASE_REQUIRE(lists_built_, "internal: neighbour lists not built");
+    const Real r2max = support_ * support_;
+    std::uint64_t pairs = 0;
+    #pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      Real div = 0;
+      std::uint64_t np = 0;
+      const VecD ui = v[i];
+      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), vol[j]);
+        ++np;
+      });
+      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
+        if (r2 == 0) return;
+        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
+        ++np;
+      });
+      pairs += np;
+      fluid_.drho[i] = fluid_.rho[i] * div;
+    }
+    continuity_pairs_ = pairs;
+  }
+
   /// Recomputes density, pressure, wall fields and accelerations at the current positions.
   void evaluate() {
     update_neighbour_lists();
@@ -232,7 +265,7 @@ class WcsphSolver {
       Real max_d2 = 0;
       const std::size_t n = fluid_.size();
       #pragma omp parallel for schedule(static) reduction(max : max_d2)
-      for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, norm2(min_image(fluid_.x[i] - x_at_build_[i])));
+      for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, norm2(box_.min_image(fluid_.x[i] - x_at_build_[i])));
       if (4 * max_d2 <= skin_ * skin_) return;
     }
     const auto& order = fluid_cells_.build(fluid_.x);
@@ -249,16 +282,6 @@ class WcsphSolver {
     x_at_build_ = fluid_.x;
     lists_built_ = true;
     ++list_builds_;
-  }
-
-  VecD min_image(VecD r) const {
-    for (int d = 0; d < D; ++d) {
-      if (!box_.periodic[d]) continue;
-      const Real L = box_.length(d);
-      if (r[d] > 0.5 * L) r[d] -= L;
-      else if (r[d] < -0.5 * L) r[d] += L;
-    }
-    return r;
   }
 
   // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14), self included.
@@ -328,41 +351,6 @@ class WcsphSolver {
     pairs_ += pairs;
   }
 
-  /// dρ_a/dt of the continuity form (eq. 11) at the current positions and velocities.
- public:
-  void compute_density_rate() {
-    const std::size_t n = fluid_.size();
-    const auto& x = fluid_.x;
-    const auto& xw = walls_.x;
-    const VecD* v = fluid_.v.data();
-    const Real* vol = fluid_.vol.data();
-    const VecD* vw = walls_.v_wall.data();
-    const Real* volw = walls_.vol.data();
-    SPHASE_REQUIRE(lists_built_, "internal: neighbour lists not built");
-    const Real r2max = support_ * support_;
-    std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      Real div = 0;
-      std::uint64_t np = 0;
-      const VecD ui = v[i];
-      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), vol[j]);
-        ++np;
-      });
-      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
-        ++np;
-      });
-      pairs += np;
-      fluid_.drho[i] = fluid_.rho[i] * div;
-    }
-    continuity_pairs_ = pairs;
-  }
-
- private:
 
   // Pressure (eq. 15 or the density-weighted form) and viscous (eq. 16) forces from fluid and
   // wall neighbours, then a = F/m + g (− settling damping).

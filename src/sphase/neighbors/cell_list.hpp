@@ -18,6 +18,16 @@ struct Box {
   Vec<D> lo, hi;
   std::array<bool, D> periodic{};
   Real length(int d) const { return hi[d] - lo[d]; }
+  /// Nearest periodic image of a separation vector (periodic axes only).
+  Vec<D> min_image(Vec<D> r) const {
+    for (int d = 0; d < D; ++d) {
+      if (!periodic[d]) continue;
+      const Real L = length(d);
+      if (r[d] > 0.5 * L) r[d] -= L;
+      else if (r[d] < -0.5 * L) r[d] += L;
+    }
+    return r;
+  }
 };
 
 template <int D>

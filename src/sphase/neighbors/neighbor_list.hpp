@@ -24,7 +24,6 @@ class NeighborList {
     begin_.resize(n);
     count_.resize(n);
     box_ = box;
-    for (int d = 0; d < D; ++d) half_[d] = 0.5 * box.length(d);
     #pragma omp parallel
     {
       const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -61,21 +60,10 @@ class NeighborList {
     const std::uint32_t c = count_[q];
     for (std::uint32_t k = 0; k < c; ++k) {
       const std::uint32_t j = js[k];
-      Vec<D> r = xq - xs[j];
-      for (int d = 0; d < D; ++d) {
-        if (!box_.periodic[d]) continue;
-        if (r[d] > half_[d]) r[d] -= box_.length(d);
-        else if (r[d] < -half_[d]) r[d] += box_.length(d);
-      }
+      const Vec<D> r = box_.min_image(xq - xs[j]);
       const Real r2 = norm2(r);
       if (r2 < r2max) f(j, r, r2);
     }
-  }
-
-  std::size_t pair_count() const {
-    std::size_t s = 0;
-    for (auto c : count_) s += c;
-    return s;
   }
 
  private:
@@ -83,7 +71,6 @@ class NeighborList {
   std::vector<const std::uint32_t*> begin_;
   std::vector<std::uint32_t> count_;
   Box<D> box_{};
-  Vec<D> half_{};
 };
 
 }  // namespace sphase
