@@ -15,9 +15,7 @@ sphase_add_validation(poiseuille_re10 600 validation)
 sphase_add_validation(rayleigh_taylor 1200 validation)
 sphase_add_validation(rayleigh_taylor_growth 600 validation)
 sphase_add_validation(smoke_3d 300 validation)
-# Known to fail at present (spurious gas currents at the 1000:1 interface, then blow-up after the
-# settling phase; see docs/validation.md). Kept out of CI under the `slow` label until fixed.
-sphase_add_validation(hydrostatic_gas_liquid 1800 slow)
+sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 
 # Every built-in case runs a few steps.
 file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)

@@ -19,4 +19,11 @@ string(FIND "${err}" "wendland_c2" pos)
 if(rc EQUAL 0 OR pos EQUAL -1)
   message(FATAL_ERROR "bad kernel name not reported with the allowed values:\n${err}")
 endif()
+# A hydrostatic start with a gravity ramp is contradictory and is refused with the key named.
+execute_process(COMMAND ${SPHASE} run hydrostatic_gas_liquid --set body_force.ramp_time=1 --output ${WORK}/out2
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+string(FIND "${err}" "body_force.initial_pressure" pos)
+if(rc EQUAL 0 OR pos EQUAL -1)
+  message(FATAL_ERROR "hydrostatic start with a ramp not refused with the key named:\n${err}")
+endif()
 message(STATUS "errors reported as expected")

@@ -54,6 +54,7 @@ struct SimulationConfig {
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]
+  bool hydrostatic_start = false;  // initial density from the weight of the column above (else ρ0)
 
   std::vector<RegionConfig> regions;
 

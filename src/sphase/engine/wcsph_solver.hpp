@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sphase/cases/hydrostatic_initial_state.hpp"
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
 #include "sphase/core/particle_set.hpp"
@@ -32,6 +33,19 @@ enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum };
 
 /// Most phases a case may define.
 inline constexpr std::size_t kMaxPhases = 8;
+
+/// Everything that decides how a run continues (written to and read from checkpoints,
+/// io/checkpoint): the particles in their current order, the positions at the last
+/// neighbour-list build (which decide the lists and the next rebuild), and the scalars.
+template <int D>
+struct SolverState {
+  FluidSet<D> fluid;
+  WallSet<D> walls;
+  std::vector<Vec<D>> x_at_build;
+  Real time = 0, dt = 0, dt_initial = 0;
+  long steps = 0, list_builds = 0;
+  StepLimit limit = StepLimit::Acoustic;
+};
 
 template <int D, class Kernel>
 class WcsphSolver {
@@ -109,6 +123,49 @@ class WcsphSolver {
   const Box<D>& box() const { return box_; }
   const CellList<D>& fluid_cells() const { return fluid_cells_; }
   VecD gravity_now() const { return gravity_.at(time_); }
+
+  // ---- Checkpoint and restart. state() copies what decides the continuation; restore() puts it
+  // back and rebuilds the cell and neighbour lists from the positions they were last built from,
+  // which gives the lists of the run that wrote the state, so the restored run continues bit for
+  // bit (same thread count) and writing a state never perturbs the run.
+  using State = SolverState<D>;
+
+  State state() const {
+    return State{fluid_, walls_, x_at_build_, time_, dt_, dt_initial_, step_, list_builds_, limit_};
+  }
+
+  /// Replaces the particles and scalars by `s` (taken from a solver of the same case).
+  void restore(const State& s) {
+    const std::size_t n = s.fluid.size(), nw = s.walls.size();
+    s.fluid.for_each_field([&](const FieldInfo& f, const auto& v) {
+      SPHASE_REQUIRE(v.size() == n, "restore: fluid field '" << f.name << "' has " << v.size() << " values for " << n << " particles");
+    });
+    s.walls.for_each_field([&](const FieldInfo& f, const auto& v) {
+      SPHASE_REQUIRE(v.size() == nw, "restore: wall field '" << f.name << "' has " << v.size() << " values for " << nw << " particles");
+    });
+    SPHASE_REQUIRE(n > 0 && s.x_at_build.size() == n, "restore: " << s.x_at_build.size() << " list-build positions for " << n << " particles");
+    for (std::size_t i = 0; i < n; ++i)
+      SPHASE_REQUIRE(s.fluid.phase[i] >= 0 && s.fluid.phase[i] < static_cast<int>(cfg_.phases.size()),
+                     "restore: particle " << s.fluid.id[i] << " has phase index " << s.fluid.phase[i] << " but the case has "
+                                         << cfg_.phases.size() << " phases");
+    walls_ = s.walls;
+    const auto& wall_order = wall_cells_.build(walls_.x);
+    for (std::size_t k = 0; k < wall_order.size(); ++k)
+      SPHASE_REQUIRE(wall_order[k] == k, "restore: the wall particles are not in cell order");
+    fluid_ = s.fluid;
+    fluid_.x = s.x_at_build;
+    lists_built_ = false;
+    update_neighbour_lists();
+    SPHASE_REQUIRE(fluid_.id == s.fluid.id, "restore: the fluid particles are not in the cell order of their last list build");
+    fluid_.x = s.fluid.x;
+    time_ = s.time;
+    dt_ = s.dt;
+    dt_initial_ = s.dt_initial;
+    step_ = s.steps;
+    list_builds_ = s.list_builds;
+    limit_ = s.limit;
+  }
+  // ---- end of checkpoint and restart.
 
   /// Shortens the next step so that it ends exactly at t_target (for output times).
   void clip_dt_to(Real t_target) {
@@ -219,6 +276,12 @@ class WcsphSolver {
     // exactly the reference density (m = ρ0 / Σ_b W_ab); with the continuity form m = ρ0 dx^D.
     const Real volume = cfg_.density == DensityMethod::Summation ? 1 / lattice_number_density() : lattice_volume;
     fluid_.resize(lattice.x.size());
+    // Initial density: ρ0 of the phase (at rest, p = p_bg everywhere) or hydrostatic; the mass
+    // is that density times the particle's lattice volume either way.
+    const std::vector<Real> rho_start =
+        cfg_.hydrostatic_start
+            ? cases::hydrostatic_densities<D>(lattice.x, lattice.phase, eos_, cfg_.gravity, cfg_.dx, cfg_.background_pressure)
+            : std::vector<Real>{};
     for (std::size_t i = 0; i < lattice.x.size(); ++i) {
       const int ph = lattice.phase[i];
       SPHASE_REQUIRE(ph >= 0 && ph < static_cast<int>(cfg_.phases.size()), "internal: bad phase index " << ph);
@@ -226,8 +289,8 @@ class WcsphSolver {
       fluid_.v[i] = VecD{};
       fluid_.a[i] = VecD{};
       fluid_.phase[i] = ph;
-      fluid_.mass[i] = cfg_.phases[ph].density * volume;
-      fluid_.rho[i] = cfg_.phases[ph].density;
+      fluid_.rho[i] = rho_start.empty() ? cfg_.phases[ph].density : rho_start[i];
+      fluid_.mass[i] = fluid_.rho[i] * volume;
       fluid_.drho[i] = 0;
       fluid_.vol[i] = volume;
       fluid_.p[i] = eos_[ph].pressure(fluid_.rho[i]);

@@ -143,6 +143,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (auto bf = root.optional_table("body_force")) {
     c.gravity = bf->reals("gravity", n, std::vector<double>(n, 0.0));
     c.gravity_ramp_time = bf->real("ramp_time", 0.0, Range::non_negative());
+    c.hydrostatic_start = bf->choice("initial_pressure", {"uniform", "hydrostatic"}, "uniform") == "hydrostatic";
+    if (c.hydrostatic_start && c.gravity_ramp_time > 0)
+      bf->fail("initial_pressure", "initial_pressure = \"hydrostatic\" starts with the full gravity: set ramp_time = 0");
   } else {
     c.gravity.assign(n, 0.0);
   }
