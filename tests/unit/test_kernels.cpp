@@ -104,3 +104,30 @@ TEST(Kernels, GradientSumVanishesOnLattice) {
   check_gradient_sum<WendlandC4<2>, 2>(2.0);
   check_gradient_sum<CubicSpline<3>, 3>(1.3);
 }
+
+namespace {
+template <class K>
+void check_combined(const K& k) {
+  // The branch-free W and (dW/dr)/r agree with the separate functions inside the support and
+  // are exactly 0 at and beyond it (lists with a skin rely on that).
+  for (double r = 0.0; r < 2.5 * k.h; r += 0.013 * k.h) {
+    double w, f;
+    k.value_and_derivative_over_r(r, w, f);
+    EXPECT_NEAR(w, k.value(r), 1e-13 * k.value(0)) << K::name << " r/h=" << r / k.h;
+    EXPECT_NEAR(f, k.derivative_over_r(r), 1e-13 * std::abs(k.derivative_over_r(0))) << K::name << " r/h=" << r / k.h;
+    if (r >= 2 * k.h) {
+      EXPECT_EQ(w, 0.0);
+      EXPECT_EQ(f, 0.0);
+    }
+  }
+}
+}  // namespace
+
+TEST(Kernels, CombinedValueAndDerivativeMatchAndVanishOutside) {
+  check_combined(WendlandC2<2>(0.3));
+  check_combined(WendlandC2<3>(0.3));
+  check_combined(WendlandC4<2>(0.3));
+  check_combined(WendlandC4<3>(0.3));
+  check_combined(CubicSpline<2>(0.3));
+  check_combined(CubicSpline<3>(0.3));
+}

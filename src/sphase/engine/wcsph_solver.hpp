@@ -4,6 +4,8 @@
 // (eq. 15) and viscous (eq. 16) terms, body force, walls of Adami, Hu & Adams (2012), periodic
 // axes. Time integration: kick–drift–kick velocity Verlet with one force evaluation per step
 // (second order), adaptive step from the acoustic CFL, viscous and body-force limits.
+#include <omp.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -175,32 +177,59 @@ class WcsphSolver {
   /// dρ_a/dt of the continuity form (eq. 11) at the current positions and velocities.
   void compute_density_rate() {
     const std::size_t n = fluid_.size();
-    const auto& x = fluid_.x;
-    const auto& xw = walls_.x;
+    const VecD* x = fluid_.x.data();
+    const VecD* xw = walls_.x.data();
     const VecD* v = fluid_.v.data();
     const Real* vol = fluid_.vol.data();
     const VecD* vw = walls_.v_wall.data();
     const Real* volw = walls_.vol.data();
     SPHASE_REQUIRE(lists_built_, "internal: neighbour lists not built");
     const Real r2max = support_ * support_;
+    const std::uint32_t* js = fluid_nbrs_.neighbors();
+    const std::uint32_t* ws = wall_nbrs_.neighbors();
+    scalar_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      Real div = 0;
+    #pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Real>& mine = scalar_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+      mine.assign(n, 0);
+      Real* div = mine.data();
       std::uint64_t np = 0;
-      const VecD ui = v[i];
-      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        div += ContinuityColagrossi2003::pair(VecD(ui - v[j]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), vol[j]);
-        ++np;
-      });
-      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
-        if (r2 == 0) return;
-        div += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
-        ++np;
-      });
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Real di = 0;
+        const VecD xi = x[i], ui = v[i];
+        const Real vi = vol[i];
+        for (std::size_t k = fluid_nbrs_.begin(i), e = fluid_nbrs_.end(i); k < e; ++k) {
+          const std::uint32_t j = js[k];
+          const VecD r = box_.min_image(xi - x[j]);
+          const Real r2 = norm2(r);
+          if (r2 >= r2max || r2 == 0) continue;
+          // Each pair once: b's term has u_ba·∇_b W_ba = u_ab·∇_a W_ab.
+          const VecD grad = r * kernel_.derivative_over_r(std::sqrt(r2));
+          const VecD uab = ui - v[j];
+          di += ContinuityColagrossi2003::pair(uab, grad, vol[j]);
+          div[j] += ContinuityColagrossi2003::pair(uab, grad, vi);
+          np += 2;
+        }
+        for (std::size_t k = wall_nbrs_.begin(i), e = wall_nbrs_.end(i); k < e; ++k) {
+          const std::uint32_t w = ws[k];
+          const VecD r = box_.min_image(xi - xw[w]);
+          const Real r2 = norm2(r);
+          if (r2 >= r2max || r2 == 0) continue;
+          di += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
+          ++np;
+        }
+        div[i] += di;
+      }
       pairs += np;
-      fluid_.drho[i] = fluid_.rho[i] * div;
+      const int nt = omp_get_num_threads();
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Real sum = 0;
+        for (int t = 0; t < nt; ++t) sum += scalar_scratch_[static_cast<std::size_t>(t)][i];
+        fluid_.drho[i] = fluid_.rho[i] * sum;
+      }
     }
     continuity_pairs_ = pairs;
   }
@@ -249,6 +278,7 @@ class WcsphSolver {
     skin_ = list_radius_ - support_;
     const Real margin = (cases::wall_layer_count(cfg_) + 1) * cfg_.dx + list_radius_;
     fluid_cells_.configure(box_, list_radius_, margin);
+    fluid_nbrs_.set_half(true);  // the fluid passes visit each fluid pair once
     wall_cells_.configure(box_, list_radius_, margin);
   }
 
@@ -347,27 +377,81 @@ class WcsphSolver {
     ++list_builds_;
   }
 
-  // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14), self included.
+  // Number density σ_a = Σ_b W_ab over fluid and wall neighbours (eq. 14), self included. Each
+  // fluid pair is visited once (half list) and added to both particles through per-thread
+  // accumulators; the pairs within the support and their kernel (dW/dr)/r are kept for the
+  // force pass, which runs at the same positions.
   void number_density_pass() {
     const std::size_t n = fluid_.size();
-    const auto& x = fluid_.x;
-    const auto& xw = walls_.x;
+    const VecD* x = fluid_.x.data();
+    const VecD* xw = walls_.x.data();
     const Real r2max = support_ * support_;
+    const Real w_self = NumberDensityHuAdams2006::pair(kernel_.value(0));
+    const std::uint32_t* js = fluid_nbrs_.neighbors();
+    const std::uint32_t* ws = wall_nbrs_.neighbors();
+    fluid_pair_f_.resize(fluid_nbrs_.entry_count());
+    fluid_pair_j_.resize(fluid_nbrs_.entry_count());
+    fluid_pair_n_.resize(n);
+    wall_pair_f_.resize(wall_nbrs_.entry_count());
+    wall_pair_j_.resize(wall_nbrs_.entry_count());
+    wall_pair_n_.resize(n);
+    Real* ff = fluid_pair_f_.data();
+    Real* fw = wall_pair_f_.data();
+    std::uint32_t* fj = fluid_pair_j_.data();
+    std::uint32_t* fwj = wall_pair_j_.data();
+    scalar_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      Real sigma = 0;
+    #pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Real>& mine = scalar_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+      mine.assign(n, 0);
+      Real* sig = mine.data();
       std::uint64_t np = 0;
-      auto add = [&](std::uint32_t, const VecD&, Real r2) {
-        sigma += NumberDensityHuAdams2006::pair(kernel_.value(std::sqrt(r2)));
-        ++np;
-      };
-      fluid_nbrs_.for_each(i, x[i], x, r2max, add);
-      wall_nbrs_.for_each(i, x[i], xw, r2max, add);
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Real si = w_self;
+        const VecD xi = x[i];
+        // Branch-free over the list (W = 0 beyond the support); the entries within the support
+        // are compacted to the front of i's slots with their (dW/dr)/r.
+        std::size_t c = fluid_nbrs_.begin(i);
+        for (std::size_t k = c, e = fluid_nbrs_.end(i); k < e; ++k) {
+          const std::uint32_t j = js[k];
+          const Real r2 = norm2(box_.min_image(xi - x[j]));
+          Real w, f;
+          kernel_.value_and_derivative_over_r(std::sqrt(r2), w, f);
+          w = NumberDensityHuAdams2006::pair(w);
+          si += w;
+          sig[j] += w;
+          fj[c] = j;
+          ff[c] = f;
+          c += r2 < r2max;
+        }
+        fluid_pair_n_[i] = static_cast<std::uint32_t>(c - fluid_nbrs_.begin(i));
+        std::size_t cw = wall_nbrs_.begin(i);
+        for (std::size_t k = cw, e = wall_nbrs_.end(i); k < e; ++k) {
+          const std::uint32_t w_idx = ws[k];
+          const Real r2 = norm2(box_.min_image(xi - xw[w_idx]));
+          Real w, f;
+          kernel_.value_and_derivative_over_r(std::sqrt(r2), w, f);
+          si += NumberDensityHuAdams2006::pair(w);
+          fwj[cw] = w_idx;
+          fw[cw] = f;
+          cw += r2 < r2max;
+        }
+        wall_pair_n_[i] = static_cast<std::uint32_t>(cw - wall_nbrs_.begin(i));
+        np += 2 * fluid_pair_n_[i] + wall_pair_n_[i];
+        sig[i] += si;
+      }
       pairs += np;
-      fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
-      fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
-      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+      const int nt = omp_get_num_threads();
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Real sigma = 0;
+        for (int t = 0; t < nt; ++t) sigma += scalar_scratch_[static_cast<std::size_t>(t)][i];
+        fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
+        fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+        fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+      }
     }
     pairs_ = pairs;
   }
@@ -416,14 +500,17 @@ class WcsphSolver {
 
 
   // Pressure (eq. 15 or the density-weighted form) and viscous (eq. 16) forces from fluid and
-  // wall neighbours, then a = F/m + g (− settling damping).
+  // wall neighbours, then a = F/m + g (− settling damping). Fluid pairs are visited once (half
+  // list): both pair terms are antisymmetric, F_ba = −F_ab, so the pair's force is added to a
+  // and subtracted from b through per-thread accumulators. With number-density summation the
+  // kernel's (dW/dr)/r comes from the density pass (same positions).
   template <PressureTerm Pressure>
   void force_pass() {
     const std::size_t n = fluid_.size();
     const VecD body = gravity_.at(time_);
     const Real damping = time_ < cfg_.damping_until ? cfg_.damping_rate : 0;  // settling only
-    const auto& x = fluid_.x;
-    const auto& xw = walls_.x;
+    const VecD* x = fluid_.x.data();
+    const VecD* xw = walls_.x.data();
     const VecD* v = fluid_.v.data();
     const Real* p = fluid_.p.data();
     const Real* vol = fluid_.vol.data();
@@ -434,50 +521,91 @@ class WcsphSolver {
     const std::size_t nph = eos_.size();
     const Real* volw = walls_.vol.data();
     const std::int32_t* noslip = walls_.no_slip.data();
-    VecD* force = fluid_.a.data();
-
-    // m_a a_a contribution of one pair; r·∇W = r² (dW/dr)/r.
-    auto fluid_force = [&](std::size_t i, std::uint32_t j, const VecD& r, Real r2) -> VecD {
-      const Real f_over_r = kernel_.derivative_over_r(std::sqrt(r2));
-      const VecD grad = r * f_over_r;
-      VecD f;
-      if constexpr (Pressure == PressureTerm::DensityWeighted)
-        f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad);
-      else
-        f = PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
-      f += ViscousHuAdams2006::pair_force(mu_pair_[static_cast<std::size_t>(ph[i]) * nph + static_cast<std::size_t>(ph[j])],
-                                          vol[i], vol[j], r2 * f_over_r, r2, eta2_, VecD(v[i] - v[j]));
-      return f;
-    };
-    auto wall_force = [&](std::size_t i, std::uint32_t w, const VecD& r, Real r2) -> VecD {
-      const Real f_over_r = kernel_.derivative_over_r(std::sqrt(r2));
-      const VecD grad = r * f_over_r;
-      const Real p_w = pw[w * nph + static_cast<std::size_t>(ph[i])];
-      VecD f;
-      if constexpr (Pressure == PressureTerm::DensityWeighted)
-        // Wall density for this pair from the wall pressure through a's EOS (Adami et al. 2012).
-        f = PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p_w, eos_[ph[i]].density(p_w), volw[w], grad);
-      else
-        f = PressureHuAdams2006::pair_force(p[i], vol[i], p_w, volw[w], grad);
-      if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], vol[i], volw[w], r2 * f_over_r, r2, eta2_, VecD(v[i] - vg[w]));
-      return f;
-    };
+    const std::uint32_t* js = fluid_nbrs_.neighbors();
+    const std::uint32_t* ws = wall_nbrs_.neighbors();
+    const bool cached = cfg_.density == DensityMethod::Summation;
+    const Real* ff = fluid_pair_f_.data();
+    const Real* fw = wall_pair_f_.data();
+    const std::uint32_t* fj = fluid_pair_j_.data();
+    const std::uint32_t* fwj = wall_pair_j_.data();
     const Real r2max = support_ * support_;
+    // (dW/dr)/r at r², 0 beyond the support, without a branch.
+    auto kernel_f = [&](Real r2) -> Real {
+      Real w, f;
+      kernel_.value_and_derivative_over_r(std::sqrt(r2), w, f);
+      return f;
+    };
+    vector_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      VecD acc{};  // local accumulator: no store per pair
+    #pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<VecD>& mine = vector_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+      mine.assign(n, VecD{});
+      VecD* fa = mine.data();
       std::uint64_t np = 0;
-      fluid_nbrs_.for_each(i, x[i], x, r2max, [&](std::uint32_t j, const VecD& r, Real r2) {
-        if (r2 > 0) acc += fluid_force(i, j, r, r2);
-        ++np;
-      });
-      wall_nbrs_.for_each(i, x[i], xw, r2max, [&](std::uint32_t w, const VecD& r, Real r2) {
-        if (r2 > 0) acc += wall_force(i, w, r, r2);
-        ++np;
-      });
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        VecD fi{};
+        const VecD xi = x[i], vi = v[i];
+        const Real p_i = p[i], voli = vol[i], rhoi = rho[i];
+        const Real* mu_row = mu_pair_.data() + static_cast<std::size_t>(ph[i]) * nph;
+        // m_a a_a contribution of a pair; r·∇W = r² (dW/dr)/r. Pairs beyond the support (in the
+        // uncompacted list) have (dW/dr)/r = 0 and add exactly nothing; so do coincident ones.
+        auto fluid_pair = [&](std::uint32_t j, Real f_over_r) {
+          const VecD r = box_.min_image(xi - x[j]);
+          const Real r2 = norm2(r);
+          const VecD grad = r * f_over_r;
+          VecD f;
+          if constexpr (Pressure == PressureTerm::DensityWeighted)
+            f = PressureDensityWeightedAdami2012::pair_force(p_i, rhoi, voli, p[j], rho[j], vol[j], grad);
+          else
+            f = PressureHuAdams2006::pair_force(p_i, voli, p[j], vol[j], grad);
+          f += ViscousHuAdams2006::pair_force(mu_row[ph[j]], voli, vol[j], r2 * f_over_r, r2, eta2_, VecD(vi - v[j]));
+          fi += f;
+          fa[j] -= f;
+        };
+        auto wall_pair = [&](std::uint32_t w, Real f_over_r) {
+          const VecD r = box_.min_image(xi - xw[w]);
+          const Real r2 = norm2(r);
+          const VecD grad = r * f_over_r;
+          const Real p_w = pw[w * nph + static_cast<std::size_t>(ph[i])];
+          VecD f;
+          if constexpr (Pressure == PressureTerm::DensityWeighted)
+            // Wall density for this pair from the wall pressure through a's EOS (Adami et al. 2012).
+            f = PressureDensityWeightedAdami2012::pair_force(p_i, rhoi, voli, p_w, eos_[ph[i]].density(p_w), volw[w], grad);
+          else
+            f = PressureHuAdams2006::pair_force(p_i, voli, p_w, volw[w], grad);
+          if (noslip[w]) f += ViscousHuAdams2006::pair_force(mu_[ph[i]], voli, volw[w], r2 * f_over_r, r2, eta2_, VecD(vi - vg[w]));
+          fi += f;
+        };
+        if (cached) {
+          const std::size_t b0 = fluid_nbrs_.begin(i), e0 = b0 + fluid_pair_n_[i];
+          for (std::size_t c = b0; c < e0; ++c) fluid_pair(fj[c], ff[c]);
+          const std::size_t b1 = wall_nbrs_.begin(i), e1 = b1 + wall_pair_n_[i];
+          for (std::size_t c = b1; c < e1; ++c) wall_pair(fwj[c], fw[c]);
+          np += 2 * fluid_pair_n_[i] + wall_pair_n_[i];
+        } else {
+          for (std::size_t k = fluid_nbrs_.begin(i), e = fluid_nbrs_.end(i); k < e; ++k) {
+            const Real r2 = norm2(box_.min_image(xi - x[js[k]]));
+            fluid_pair(js[k], kernel_f(r2));
+            np += 2 * (r2 < r2max);
+          }
+          for (std::size_t k = wall_nbrs_.begin(i), e = wall_nbrs_.end(i); k < e; ++k) {
+            const Real r2 = norm2(box_.min_image(xi - xw[ws[k]]));
+            wall_pair(ws[k], kernel_f(r2));
+            np += r2 < r2max;
+          }
+        }
+        fa[i] += fi;
+      }
       pairs += np;
-      force[i] = acc / fluid_.mass[i] + body - damping * v[i];
+      const int nt = omp_get_num_threads();
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        VecD sum{};
+        for (int t = 0; t < nt; ++t) sum += vector_scratch_[static_cast<std::size_t>(t)][i];
+        fluid_.a[i] = sum / fluid_.mass[i] + body - damping * v[i];
+      }
     }
     pairs_ += pairs;
   }
@@ -562,7 +690,14 @@ class WcsphSolver {
   StepLimit limit_ = StepLimit::Acoustic;
   std::uint64_t pairs_ = 0, continuity_pairs_ = 0;
   std::vector<Real> wall_phase_pressure_;   // [wall * n_phases + phase]
-  NeighborList<D> fluid_nbrs_, wall_nbrs_;  // fluid→fluid and fluid→wall within list_radius_
+  NeighborList<D> fluid_nbrs_, wall_nbrs_;  // fluid→fluid (half) and fluid→wall within list_radius_
+  // Pairs within the support found by the density pass, compacted to the front of each
+  // particle's list slots: neighbour, (dW/dr)/r, and the count per particle.
+  std::vector<std::uint32_t> fluid_pair_j_, wall_pair_j_;
+  std::vector<Real> fluid_pair_f_, wall_pair_f_;
+  std::vector<std::uint32_t> fluid_pair_n_, wall_pair_n_;
+  std::vector<std::vector<Real>> scalar_scratch_;  // per-thread accumulators of the symmetric passes
+  std::vector<std::vector<VecD>> vector_scratch_;
   std::vector<VecD> x_at_build_;            // positions when the lists were built
   bool lists_built_ = false;
   long list_builds_ = 0;

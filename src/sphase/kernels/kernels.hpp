@@ -1,6 +1,8 @@
 #pragma once
 // Smoothing kernels with compact support 2h: value W(r) and radial derivative dW/dr.
 // ∇_a W_ab = (r_ab / |r_ab|) dW/dr. Units: W in 1/m^D, dW/dr in 1/m^(D+1).
+#include <algorithm>
+
 #include "sphase/core/types.hpp"
 
 namespace sphase {
@@ -34,6 +36,14 @@ struct WendlandC2 {
     const Real t = 1 - 0.5 * q;
     return -5 * alpha * t * t * t * inv_h * inv_h;
   }
+  /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch (q is
+  /// clamped to 2, where both vanish): for loops over lists that include a skin.
+  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+    const Real q = std::min(r * inv_h, Real(2));
+    const Real t = 1 - 0.5 * q, t3 = t * t * t;
+    w = alpha * t3 * t * (2 * q + 1);
+    f_over_r = -5 * alpha * t3 * inv_h * inv_h;
+  }
 };
 
 /// Wendland C4 with support 2h: W = α_D (1 − q/2)^6 (35/12 q² + 3q + 1),
@@ -64,6 +74,13 @@ struct WendlandC4 {
     if (q >= 2) return 0;
     const Real t = 1 - 0.5 * q, t2 = t * t;
     return -14.0 / 3.0 * alpha * (1 + 2.5 * q) * t2 * t2 * t * inv_h * inv_h;
+  }
+  /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch.
+  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+    const Real q = std::min(r * inv_h, Real(2));
+    const Real t = 1 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
+    w = alpha * t5 * t * (35.0 / 12.0 * q * q + 3 * q + 1);
+    f_over_r = -14.0 / 3.0 * alpha * (1 + 2.5 * q) * t5 * inv_h * inv_h;
   }
 };
 
@@ -97,6 +114,11 @@ struct CubicSpline {
     if (q < 1) return alpha * (-3 + 2.25 * q) * inv_h * inv_h;
     const Real t = 2 - q;
     return -0.75 * alpha * t * t * inv_h / r;
+  }
+  /// W and (dW/dr)/r together, both 0 at and beyond the support.
+  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+    w = value(r);
+    f_over_r = derivative_over_r(r);
   }
 };
 
