@@ -17,9 +17,13 @@ find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 CONFIG REQUIRED)
+enable_language(C)  # FindHDF5 probes the library with the C compiler
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(sphase_warnings INTERFACE)
 target_compile_options(sphase_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# std::sqrt without the errno branch (the code never reads errno): the pair loops take one per pair.
+add_compile_options(-fno-math-errno)
 
 add_subdirectory(src)
 add_subdirectory(apps/sphase)

@@ -403,6 +403,7 @@ class WcsphSolver {
     std::uint64_t pairs = 0;
     #pragma omp parallel reduction(+ : pairs)
     {
+      const Kernel kern = kernel_;  // a local copy: the stores below cannot alias it
       std::vector<Real>& mine = scalar_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
       mine.assign(n, 0);
       Real* sig = mine.data();
@@ -418,7 +419,7 @@ class WcsphSolver {
           const std::uint32_t j = js[k];
           const Real r2 = norm2(box_.min_image(xi - x[j]));
           Real w, f;
-          kernel_.value_and_derivative_over_r(std::sqrt(r2), w, f);
+          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
           w = NumberDensityHuAdams2006::pair(w);
           si += w;
           sig[j] += w;
@@ -432,7 +433,7 @@ class WcsphSolver {
           const std::uint32_t w_idx = ws[k];
           const Real r2 = norm2(box_.min_image(xi - xw[w_idx]));
           Real w, f;
-          kernel_.value_and_derivative_over_r(std::sqrt(r2), w, f);
+          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
           si += NumberDensityHuAdams2006::pair(w);
           fwj[cw] = w_idx;
           fw[cw] = f;

@@ -1,11 +1,24 @@
 #pragma once
 // Smoothing kernels with compact support 2h: value W(r) and radial derivative dW/dr.
 // ∇_a W_ab = (r_ab / |r_ab|) dW/dr. Units: W in 1/m^D, dW/dr in 1/m^(D+1).
-#include <algorithm>
+#include <cmath>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "sphase/core/types.hpp"
 
 namespace sphase {
+
+/// min(q, 2) as a select instruction: compilers tend to turn the comparison into a branch
+/// (splitting off the q = 2 path, where the kernel is 0), which mispredicts on lists with a skin.
+inline Real clamp_to_2(Real q) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(q), _mm_set_sd(2.0)));
+#else
+  return q < 2 ? q : Real(2);
+#endif
+}
 
 /// Wendland C2, paper eq. (2): W = α_D (1 − q/2)^4 (2q + 1), q = r/h < 2,
 /// α_2 = 7/(4π h²), α_3 = 21/(16π h³) (Wendland 1995).
@@ -39,7 +52,7 @@ struct WendlandC2 {
   /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch (q is
   /// clamped to 2, where both vanish): for loops over lists that include a skin.
   void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
-    const Real q = std::min(r * inv_h, Real(2));
+    const Real q = clamp_to_2(r * inv_h);
     const Real t = 1 - 0.5 * q, t3 = t * t * t;
     w = alpha * t3 * t * (2 * q + 1);
     f_over_r = -5 * alpha * t3 * inv_h * inv_h;
@@ -77,7 +90,7 @@ struct WendlandC4 {
   }
   /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch.
   void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
-    const Real q = std::min(r * inv_h, Real(2));
+    const Real q = clamp_to_2(r * inv_h);
     const Real t = 1 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
     w = alpha * t5 * t * (35.0 / 12.0 * q * q + 3 * q + 1);
     f_over_r = -14.0 / 3.0 * alpha * (1 + 2.5 * q) * t5 * inv_h * inv_h;
