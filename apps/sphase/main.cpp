@@ -2,6 +2,8 @@
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include "sphase/engine/dispatch.hpp"
 #include "sphase/engine/runner.hpp"
 #include "sphase/io/case_config.hpp"
+#include "sphase/io/checkpoint.hpp"
 #include "sphase/io/interrupt.hpp"
 #include "sphase/validation/validations.hpp"
 
@@ -74,6 +77,92 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
   return r.status == RunResult::Status::Interrupted ? 130 : 0;
 }
 
+// Keys --set may change on a restart: when the run stops, what it writes, and how often.
+// Anything else would make the continuation a different run from the one checkpointed.
+const std::vector<std::string> kRestartKeys{"time.end", "time.max_steps", "output.interval", "output.diagnostics_interval",
+                                            "output.checkpoint_interval", "output.fields", "output.vtk",
+                                            "stability.max_density_deviation", "stability.dt_collapse_factor"};
+
+std::string override_key(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  std::string key = assignment.substr(0, eq);
+  key.erase(0, key.find_first_not_of(" \t"));
+  key.erase(key.find_last_not_of(" \t") + 1);
+  return key;
+}
+
+io::LoadedCase stored_case(const io::CheckpointInfo& info, const std::filesystem::path& file,
+                           const std::vector<std::string>& sets) {
+  const std::string source = file.string() + " (stored parameters)";
+  auto read = [&](const std::vector<std::string>& s) {
+    auto doc = io::CaseDocument::from_string(info.parameters, source);
+    doc.apply_overrides(s);
+    io::LoadedCase lc;
+    lc.config = io::read_case(doc);
+    lc.resolved_toml = doc.resolved_toml();
+    lc.source = source;
+    return lc;
+  };
+  const io::LoadedCase original = read({});
+  io::LoadedCase lc = read(sets);
+  // A case without [output] interval has the default end / 50: keep the run's interval when the
+  // end time changes.
+  bool interval_set = false;
+  for (const auto& s : sets) interval_set = interval_set || override_key(s) == "output.interval";
+  if (!interval_set && lc.config.output_interval != original.config.output_interval) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, original.config.output_interval);
+    std::vector<std::string> with{"output.interval=" + std::string(buf, res.ptr)};
+    with.insert(with.end(), sets.begin(), sets.end());
+    lc = read(with);
+    SPHASE_REQUIRE(lc.config.output_interval == original.config.output_interval, "internal: output interval not kept");
+  }
+  return lc;
+}
+
+int run_restart(const std::filesystem::path& file, const std::vector<std::string>& sets, std::filesystem::path out,
+                bool quiet) {
+  for (const auto& s : sets) {
+    if (s.find('=') == std::string::npos) continue;  // malformed: reported by the case reader
+    const std::string key = override_key(s);
+    if (std::find(kRestartKeys.begin(), kRestartKeys.end(), key) == kRestartKeys.end()) {
+      std::string allowed;
+      for (const auto& k : kRestartKeys) allowed += (allowed.empty() ? "" : ", ") + k;
+      throw Error("--set " + s + ": key '" + key + "' cannot be changed when restarting from '" + file.string() +
+                  "' (the continuation would not be the checkpointed run); allowed: " + allowed);
+    }
+  }
+  const io::CheckpointInfo info = io::read_checkpoint_info(file);
+  if (info.parameters.empty())
+    throw Error("checkpoint '" + file.string() + "' holds no case parameters, so it cannot be restarted from the command line");
+  const io::LoadedCase lc = stored_case(info, file, sets);
+  if (lc.config.dim != info.dim)
+    throw Error("checkpoint '" + file.string() + "' holds a " + std::to_string(info.dim) + "-D run, but its stored parameters are " +
+                std::to_string(lc.config.dim) + "-D (damaged file?)");
+  if (out.empty()) out = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  io::install_interrupt_handler();
+  const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
+    const auto ck = io::read_checkpoint<D>(file, K::name);
+    WcsphSolver<D, K> solver(lc.config);
+    try {
+      solver.restore(ck.state);
+    } catch (const Error& e) {
+      throw Error("checkpoint '" + file.string() + "': " + e.what());
+    }
+    std::printf("sphase: case %s restarted from %s at t = %.6g (step %ld), %d-D, output to %s, %d threads\n",
+                lc.config.name.c_str(), file.string().c_str(), solver.time(), solver.steps(), D, out.string().c_str(),
+                omp_get_max_threads());
+    if (solver.time() >= lc.config.t_end * (1 - 1e-9))
+      std::printf("sphase: the checkpoint is at or past time.end = %.6g; continue with --set time.end=...\n",
+                  lc.config.t_end);
+    RunOptions opt{out, quiet, true, lc.resolved_toml, true, ck.info.next_output_index};
+    Runner<D, K> runner(solver, opt);
+    return runner.run();
+  });
+  print_result(r, out);
+  return r.status == RunResult::Status::Interrupted ? 130 : 0;
+}
+
 int bench_case(const std::string& name, std::vector<std::string> sets, long steps) {
   const auto file = io::resolve_case(name);
   sets.push_back("time.max_steps=" + std::to_string(steps));
@@ -106,8 +195,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   std::string output;
   bool quiet = false;
+  std::string restart;
   auto* run = app.add_subcommand("run", "run a case file or a built-in case (default: rayleigh_taylor)");
   run->add_option("case", case_name, "case file or built-in case name");
+  run->add_option("--restart", restart,
+                  "continue a run from its checkpoint file (e.g. output/<case>/checkpoint.h5); no case is given then");
   run->add_option("--set", sets, "override a case key, e.g. --set time.end=2 (repeatable)");
   run->add_option("--output,-o", output, "output folder (default: output/<case name>)");
   run->add_flag("--quiet,-q", quiet, "no progress report");
@@ -138,6 +230,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
   try {
+    if (run->parsed() && !restart.empty()) {
+      if (run->count("case") > 0)
+        throw Error("give either a case or --restart CHECKPOINT, not both (the case of a restart is stored in the checkpoint)");
+      return run_restart(restart, sets, output, quiet);
+    }
     if (run->parsed()) return run_case(case_name, sets, output, quiet);
     if (app.got_subcommand("cases")) return list_cases();
     if (val->parsed()) {

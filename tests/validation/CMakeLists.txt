@@ -46,3 +46,9 @@ add_test(NAME cli_instability_is_reported
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/unstable
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_unstable.cmake)
 set_tests_properties(cli_instability_is_reported PROPERTIES LABELS unit TIMEOUT 60)
+
+# A run continued from its checkpoint writes the same files as the uninterrupted run.
+add_test(NAME cli_restart_is_bit_identical
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/restart
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
+set_tests_properties(cli_restart_is_bit_identical PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")

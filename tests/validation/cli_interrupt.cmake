@@ -17,4 +17,11 @@ list(LENGTH rows nrows)
 if(nrows LESS 3)
   message(FATAL_ERROR "diagnostics.csv lacks the interrupted state's row")
 endif()
-message(STATUS "interrupt wrote the state and exited 130")
+# ... and a checkpoint that a run can continue from.
+execute_process(COMMAND ${SPHASE} run --restart ${WORK}/checkpoint.h5 --quiet --set time.max_steps=1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(FIND "${out}" "restarted from" pos)
+if(NOT rc EQUAL 0 OR pos EQUAL -1)
+  message(FATAL_ERROR "cannot restart from the checkpoint written on SIGINT (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "interrupt wrote the state and a checkpoint and exited 130")

@@ -68,6 +68,7 @@ struct SimulationConfig {
   Real output_interval = 0.1;      // [s]
   std::vector<std::string> output_fields{"velocity", "pressure", "density", "phase"};
   Real diagnostics_interval = 0;   // 0: same as the output interval [s]
+  Real checkpoint_interval = 0;    // 0: checkpoints only on Ctrl-C and at the end [s]
   bool write_vtk = true;
 
   Real max_density_deviation = 0.5;   // stop when |ρ/ρ0 − 1| exceeds this [-]

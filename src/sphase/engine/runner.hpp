@@ -1,8 +1,11 @@
 #pragma once
-// Drives a solver to its end time: output series (.vtp + .pvd), diagnostics.csv, progress,
-// Ctrl-C (writes the state, reports Interrupted) and instabilities (writes the last state,
-// then rethrows with the diagnostic).
+// Drives a solver to its end time: output series (.vtp + .pvd), diagnostics.csv, checkpoints
+// (checkpoint.h5 every checkpoint_interval, on Ctrl-C and at the end; the one before is kept as
+// checkpoint_prev.h5), progress, Ctrl-C (writes the state, reports Interrupted) and
+// instabilities (writes the last state, keeps the last good checkpoint, then rethrows with the
+// diagnostic). A run restored from a checkpoint continues the series of its output folder.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -12,6 +15,7 @@
 #include "sphase/diagnostics/global_summary.hpp"
 #include "sphase/engine/wcsph_solver.hpp"
 #include "sphase/io/atomic_file.hpp"
+#include "sphase/io/checkpoint.hpp"
 #include "sphase/io/csv_log.hpp"
 #include "sphase/io/interrupt.hpp"
 #include "sphase/io/particle_output.hpp"
@@ -25,6 +29,11 @@ struct RunOptions {
   bool quiet = false;
   bool write_files = true;
   std::string resolved_parameters;   // written to parameters.toml in the output folder
+  // The solver was restored from a checkpoint: continue the output folder's fluid.pvd and
+  // diagnostics.csv (entries after the restored time are dropped), numbering the next
+  // fluid_NNNNNN.vtp `next_output_index`.
+  bool restart = false;
+  long next_output_index = 0;
 };
 
 struct RunResult {
@@ -52,26 +61,38 @@ class Runner {
     io::Progress progress(cfg.t_end, opt_.quiet);
     const Real out_dt = cfg.output_interval;
     const Real diag_dt = cfg.diagnostics_interval > 0 ? cfg.diagnostics_interval : out_dt;
+    const Real ckpt_dt = cfg.checkpoint_interval;
+    const Real eps = 1e-9 * cfg.t_end;
+    // Output, diagnostics and checkpoint times are multiples of their intervals; out_index etc.
+    // count the multiples already reached, file_index_ the output files.
     long out_index = 0, diag_index = 0;
+    file_index_ = opt_.restart ? opt_.next_output_index : 0;
     auto output_now = [&] {
-      if (opt_.write_files) write_state(out_index);
+      if (opt_.write_files) write_state();
+      ++file_index_;
       if (diag_) diag_->flush();
       if (on_output) on_output(s_);
       ++out_index;
     };
-    output_now();
-    write_diagnostics();
-    ++diag_index;
+    if (opt_.restart) {  // the restored state is already in the series
+      out_index = next_multiple(s_.time(), out_dt, eps);
+      diag_index = next_multiple(s_.time(), diag_dt, eps);
+    } else {
+      output_now();
+      write_diagnostics();
+      ++diag_index;
+    }
+    long ckpt_index = ckpt_dt > 0 ? next_multiple(s_.time(), ckpt_dt, eps) : 0;
+    checkpoint_step_ = opt_.restart ? s_.steps() : -1;
 
     const auto start = std::chrono::steady_clock::now();
     const long first_step = s_.steps();
     std::uint64_t pairs = 0;
     RunResult r;
-    const Real eps = 1e-9 * cfg.t_end;
     try {
       while (s_.time() < cfg.t_end - eps && (cfg.max_steps <= 0 || s_.steps() - first_step < cfg.max_steps)) {
-        const Real next_out = std::min(cfg.t_end, out_index * out_dt);
-        const Real next_diag = std::min(cfg.t_end, diag_index * diag_dt);
+        const Real next_out = scheduled_time(out_index, out_dt, cfg.t_end, eps);
+        const Real next_diag = scheduled_time(diag_index, diag_dt, cfg.t_end, eps);
         s_.clip_dt_to(std::min(next_out, next_diag));
         s_.step();
         pairs += s_.pair_count();
@@ -82,6 +103,10 @@ class Runner {
           write_diagnostics();
           if (at_diag) ++diag_index;
         }
+        if (ckpt_dt > 0 && s_.time() >= ckpt_index * ckpt_dt - eps) {
+          write_checkpoint();
+          ckpt_index = next_multiple(s_.time(), ckpt_dt, eps);
+        }
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.update(s_.time(), s_.steps(), s_.dt(),
                         el > 0 ? double(s_.fluid().size()) * double(s_.steps() - first_step) / el : 0);
@@ -90,6 +115,7 @@ class Runner {
             if (!at_diag) write_diagnostics();
             output_now();
           }
+          write_checkpoint();
           r.status = RunResult::Status::Interrupted;
           break;
         }
@@ -104,6 +130,7 @@ class Runner {
       throw;
     }
     progress.finish();
+    write_checkpoint();
     if (opt_.write_files && diag_) diag_->flush();
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.time = s_.time();
@@ -118,20 +145,67 @@ class Runner {
   }
 
  private:
+  /// k · interval, or the end time if that is earlier. A multiple within eps of the end time
+  /// (0.15 against 3 × 0.05 = 0.15000000000000002) is kept, so that a run ending there takes
+  /// the same steps as one that continues past it (a restart to a later end time).
+  static Real scheduled_time(long k, Real interval, Real t_end, Real eps) {
+    const Real t = k * interval;
+    return std::abs(t - t_end) <= eps ? t : std::min(t_end, t);
+  }
+
+  /// Smallest k >= 0 with t < k * interval - eps: the next multiple of the interval that a run
+  /// at time t has not reached (the test the run loop applies).
+  static long next_multiple(Real t, Real interval, Real eps) {
+    long k = std::max(0L, static_cast<long>(std::floor(t / interval)) - 1);
+    while (t >= k * interval - eps) ++k;
+    return k;
+  }
+
   void open_outputs() {
     std::filesystem::create_directories(opt_.output_dir);
     if (!opt_.resolved_parameters.empty())
       io::write_file_atomic(opt_.output_dir / "parameters.toml", opt_.resolved_parameters);
     const auto& w = s_.walls();
-    io::write_vtp(opt_.output_dir / "walls.vtp", reinterpret_cast<const double*>(w.x.data()), D, w.size(),
-                  io::wall_vtk_arrays(w), s_.time());
-    pvd_.emplace(opt_.output_dir / "fluid.pvd");
+    if (!opt_.restart || !std::filesystem::exists(opt_.output_dir / "walls.vtp"))
+      io::write_vtp(opt_.output_dir / "walls.vtp", reinterpret_cast<const double*>(w.x.data()), D, w.size(),
+                    io::wall_vtk_arrays(w), s_.time());
+    // On a restart, entries after the restored time (up to the tolerance of the time tests,
+    // which also covers the 10 digits of diagnostics.csv) are written again by this run.
+    const Real keep_until = s_.time() + 1e-9 * s_.config().t_end;
+    const auto pvd_file = opt_.output_dir / "fluid.pvd";
+    if (opt_.restart && std::filesystem::exists(pvd_file)) {
+      pvd_.emplace(io::PvdSeries::load(pvd_file));
+      pvd_->truncate_after(keep_until);
+    } else {
+      pvd_.emplace(pvd_file);
+    }
     std::vector<std::string> cols{"time", "dt", "step", "kinetic_energy", "total_mass"};
     const char* axes[] = {"x", "y", "z"};
     for (int d = 0; d < D; ++d) cols.push_back(std::string("momentum_") + axes[d]);
     cols.push_back("max_speed");
     for (const auto& ph : s_.config().phases) cols.push_back("max_density_deviation_" + ph.name);
-    diag_.emplace(opt_.output_dir / "diagnostics.csv", cols);
+    const auto csv_file = opt_.output_dir / "diagnostics.csv";
+    if (opt_.restart && std::filesystem::exists(csv_file)) {
+      diag_.emplace(io::CsvLog::load(csv_file));
+      SPHASE_REQUIRE(diag_->columns() == cols, "cannot continue '" << csv_file.string()
+                                                   << "' after the restart: its columns are not those of this case");
+      diag_->truncate_after(keep_until);
+      diag_->flush();
+    } else {
+      diag_.emplace(csv_file, cols);
+    }
+  }
+
+  /// checkpoint.h5 in the output folder (the previous one becomes checkpoint_prev.h5); once per step.
+  void write_checkpoint() {
+    if (!opt_.write_files || checkpoint_step_ == s_.steps()) return;
+    if (diag_) diag_->flush();  // the rows up to the checkpoint are on disk with it
+    io::CheckpointInfo info;
+    info.kernel = Kernel::name;
+    info.parameters = opt_.resolved_parameters;
+    info.next_output_index = file_index_;
+    io::write_checkpoint<D>(opt_.output_dir / "checkpoint.h5", info, s_.state(), opt_.output_dir / "checkpoint_prev.h5");
+    checkpoint_step_ = s_.steps();
   }
 
   void write_vtp(const std::filesystem::path& file) {
@@ -140,10 +214,10 @@ class Runner {
                   io::fluid_vtk_arrays(f, s_.config().output_fields), s_.time());
   }
 
-  void write_state(long index) {
+  void write_state() {
     if (!s_.config().write_vtk) return;
     char name[64];
-    std::snprintf(name, sizeof name, "fluid_%06ld.vtp", index);
+    std::snprintf(name, sizeof name, "fluid_%06ld.vtp", file_index_);
     write_vtp(opt_.output_dir / name);
     pvd_->add(s_.time(), name);
   }
@@ -162,6 +236,8 @@ class Runner {
   RunOptions opt_;
   std::optional<io::PvdSeries> pvd_;
   std::optional<io::CsvLog> diag_;
+  long file_index_ = 0;        // number of the next fluid_NNNNNN.vtp
+  long checkpoint_step_ = -1;  // step of the last checkpoint written or restored
 };
 
 }  // namespace sphase

@@ -1,0 +1,181 @@
+#pragma once
+// Checkpoint files (HDF5): everything a run needs to continue bit for bit. Layout, format
+// version 1:
+//   /                attributes format = "sphase checkpoint", version, dimension, kernel, time,
+//                    dt, dt_initial, step, list_builds, step_limit, next_output_index
+//   /parameters      string: the case's resolved parameters (TOML)
+//   /fluid/<field>   one dataset per fluid field of particle_set.hpp, [n] or [n][D], plus
+//                    /fluid/x_at_build (positions at the last neighbour-list build)
+//   /walls/<field>   one dataset per wall field
+// Written under a temporary name and renamed. Every error names the file.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "sphase/core/error.hpp"
+#include "sphase/engine/wcsph_solver.hpp"
+
+namespace sphase::io {
+
+inline constexpr int kCheckpointVersion = 1;
+
+/// What a checkpoint holds besides the particles and the solver's scalars.
+struct CheckpointInfo {
+  int version = kCheckpointVersion;
+  int dim = 0;
+  std::string kernel;          // kernel name, e.g. "wendland_c2"
+  std::string parameters;      // the case's resolved parameters (TOML); may be empty
+  long next_output_index = 0;  // number of the next fluid_NNNNNN.vtp of the run's series
+};
+
+template <int D>
+struct Checkpoint {
+  CheckpointInfo info;
+  SolverState<D> state;
+};
+
+namespace detail {
+
+enum class Element { Float64, Int32, Int64 };
+
+/// One dataset: `count` rows of `components` values.
+struct ArrayRef {
+  std::string group, name;
+  Element type;
+  int components;
+  std::size_t count;
+  const void* data;
+};
+
+struct Scalars {
+  double time = 0, dt = 0, dt_initial = 0;
+  long steps = 0, list_builds = 0;
+  std::string step_limit;
+};
+
+void write_checkpoint_file(const std::filesystem::path& file, const std::filesystem::path& previous,
+                           const CheckpointInfo& info, const Scalars& scalars, const std::vector<ArrayRef>& arrays);
+
+/// An open checkpoint file whose header has been read and checked (format, version).
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& file);
+  ~CheckpointReader();
+  CheckpointReader(const CheckpointReader&) = delete;
+  CheckpointReader& operator=(const CheckpointReader&) = delete;
+
+  const CheckpointInfo& info() const { return info_; }
+  const Scalars& scalars() const { return scalars_; }
+  /// Rows of group/name (which must exist).
+  std::size_t rows(const std::string& group, const std::string& name) const;
+  /// Reads group/name into `out` (count × components values), checking type and shape.
+  void read(const std::string& group, const std::string& name, Element type, int components, std::size_t count,
+            void* out) const;
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  std::filesystem::path file_;
+  std::int64_t id_ = -1;
+  CheckpointInfo info_;
+  Scalars scalars_;
+};
+
+template <class T>
+constexpr Element element_of() {
+  if constexpr (std::is_same_v<T, std::int32_t>) return Element::Int32;
+  else if constexpr (std::is_same_v<T, std::int64_t>) return Element::Int64;
+  else return Element::Float64;
+}
+
+template <class T>
+constexpr int components_of() {
+  if constexpr (std::is_same_v<T, Real>) return 1;
+  else if constexpr (std::is_same_v<T, std::int32_t> || std::is_same_v<T, std::int64_t>) return 1;
+  else return static_cast<int>(sizeof(T) / sizeof(Real));  // Vec<D>
+}
+
+template <class Set>
+void add_arrays(std::vector<ArrayRef>& out, const std::string& group, const Set& set) {
+  set.for_each_field([&](const FieldInfo& f, const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    out.push_back({group, std::string(f.name), element_of<T>(), components_of<T>(), v.size(), v.data()});
+  });
+}
+
+template <class Set>
+void read_arrays(const CheckpointReader& r, const std::string& group, Set& set) {
+  const std::size_t n = r.rows(group, "x");
+  set.resize(n);
+  set.for_each_field([&](const FieldInfo& f, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    r.read(group, std::string(f.name), element_of<T>(), components_of<T>(), n, v.data());
+  });
+}
+
+inline const char* step_limit_name(StepLimit l) {
+  switch (l) {
+    case StepLimit::Viscous: return "viscous";
+    case StepLimit::BodyForce: return "body_force";
+    case StepLimit::Maximum: return "maximum";
+    case StepLimit::Acoustic: break;
+  }
+  return "acoustic";
+}
+
+}  // namespace detail
+
+/// Writes `state` and `info` (its dim and version are filled in) to `file`, atomically. If
+/// `previous` is not empty and `file` exists, the old file is renamed to `previous` just before
+/// the new one takes its place.
+template <int D>
+void write_checkpoint(const std::filesystem::path& file, CheckpointInfo info, const SolverState<D>& state,
+                      const std::filesystem::path& previous = {}) {
+  info.version = kCheckpointVersion;
+  info.dim = D;
+  std::vector<detail::ArrayRef> arrays;
+  detail::add_arrays(arrays, "fluid", state.fluid);
+  arrays.push_back({"fluid", "x_at_build", detail::Element::Float64, D, state.x_at_build.size(), state.x_at_build.data()});
+  detail::add_arrays(arrays, "walls", state.walls);
+  const detail::Scalars sc{state.time, state.dt, state.dt_initial, state.steps, state.list_builds,
+                           detail::step_limit_name(state.limit)};
+  detail::write_checkpoint_file(file, previous, info, sc, arrays);
+}
+
+/// Reads the header of a checkpoint (format, version, dimension, kernel, parameters, counters).
+CheckpointInfo read_checkpoint_info(const std::filesystem::path& file);
+
+/// Reads a whole checkpoint of a D-dimensional run with kernel `kernel` (error otherwise).
+template <int D>
+Checkpoint<D> read_checkpoint(const std::filesystem::path& file, std::string_view kernel) {
+  detail::CheckpointReader r(file);
+  Checkpoint<D> c;
+  c.info = r.info();
+  if (c.info.dim != D)
+    r.fail("holds a " + std::to_string(c.info.dim) + "-D run, but the case is " + std::to_string(D) + "-D");
+  if (c.info.kernel != kernel)
+    r.fail("was written with kernel '" + c.info.kernel + "', but the case uses '" + std::string(kernel) + "'");
+  detail::read_arrays(r, "fluid", c.state.fluid);
+  c.state.x_at_build.resize(c.state.fluid.size());
+  r.read("fluid", "x_at_build", detail::Element::Float64, D, c.state.fluid.size(), c.state.x_at_build.data());
+  detail::read_arrays(r, "walls", c.state.walls);
+  const detail::Scalars& sc = r.scalars();
+  c.state.time = sc.time;
+  c.state.dt = sc.dt;
+  c.state.dt_initial = sc.dt_initial;
+  c.state.steps = sc.steps;
+  c.state.list_builds = sc.list_builds;
+  bool known = false;
+  for (StepLimit l : {StepLimit::Acoustic, StepLimit::Viscous, StepLimit::BodyForce, StepLimit::Maximum})
+    if (sc.step_limit == detail::step_limit_name(l)) {
+      c.state.limit = l;
+      known = true;
+    }
+  if (!known) r.fail("unknown step_limit '" + sc.step_limit + "'");
+  return c;
+}
+
+}  // namespace sphase::io
