@@ -271,6 +271,16 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
     const double mass0 = total_mass_by_id(s.fluid());
     const int heavy = 1;
     std::map<int, std::pair<double, double>> dist;  // t -> (mean, max) in dx
+    // Tips of the colour-0.5 contour: the heavy spike's lowest and the light bubble's highest
+    // point, ours and the reference's.
+    struct Tips { double spike, bubble, spike_ref, bubble_ref; };
+    std::map<int, Tips> tips;
+    long outside = 0;  // fluid particles beyond the walls, summed over the snapshots
+    auto y_range = [](const auto& points) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& p : points) { lo = std::min(lo, p[1]); hi = std::max(hi, p[1]); }
+      return std::pair{lo, hi};
+    };
     run_solver(s, ctx, lc, [&](const WcsphSolver<2, K>& sv) {
       const int t = static_cast<int>(std::lround(sv.time()));
       if (std::abs(sv.time() - t) > 1e-9 || (t != 1 && t != 3 && t != 5)) return;
@@ -283,6 +293,16 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
         mx = std::max(mx, d);
       }
       dist[t] = {sum / ref.size(), mx};
+      std::vector<Vec<2>> ours;
+      for (const auto& sg : segs) { ours.push_back(sg.a); ours.push_back(sg.b); }
+      const auto [s_lo, s_hi] = y_range(ours);
+      const auto [r_lo, r_hi] = y_range(ref);
+      tips[t] = {s_lo, s_hi, r_lo, r_hi};
+      for (std::size_t i = 0; i < sv.fluid().size(); ++i) {
+        const auto& xi = sv.fluid().x[i];
+        if (xi[0] < cfg.domain_min[0] || xi[0] > cfg.domain_max[0] || xi[1] < cfg.domain_min[1] || xi[1] > cfg.domain_max[1])
+          ++outside;
+      }
       std::vector<std::vector<double>> parts, cont;
       for (std::size_t i = 0; i < sv.fluid().size(); ++i)
         parts.push_back({sv.fluid().x[i][0], sv.fluid().x[i][1], double(sv.fluid().phase[i])});
@@ -292,16 +312,26 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
     });
     const double mass1 = total_mass_by_id(s.fluid());
     std::vector<std::vector<double>> metrics;
-    for (const auto& [t, d] : dist) metrics.push_back({double(t), d.first, d.second});
-    write_csv(ctx.output / "metrics.csv", "time,mean_distance_dx,max_distance_dx", metrics);
+    for (const auto& [t, d] : dist)
+      metrics.push_back({double(t), d.first, d.second, tips[t].spike, tips[t].bubble, tips[t].spike_ref, tips[t].bubble_ref});
+    write_csv(ctx.output / "metrics.csv",
+              "time,mean_distance_dx,max_distance_dx,spike_tip_y,bubble_tip_y,reference_spike_tip_y,reference_bubble_tip_y", metrics);
     plot("rayleigh_taylor", ctx.output);
-    std::vector<Check> checks{{"relative_mass_change", std::abs(mass1 - mass0) / mass0, 0.0, 0.0, false}};
+    std::vector<Check> checks{{"relative_mass_change", std::abs(mass1 - mass0) / mass0, 0.0, 0.0, false},
+                              {"particles_outside_walls_t1_t3_t5", double(outside), 0.0, 0.0, false}};
     // Distances from the reference contour to ours, in particle spacings. Tolerances: the mean
     // within 2 spacings at t = 1 and 3 (shape captured), within 4 at t = 5 (rolled-up tails).
     for (const auto& [t, d] : dist) {
       const double tol_mean = t == 5 ? 4.0 : 2.0;
       checks.push_back({"interface_mean_distance_dx_t" + std::to_string(t), d.first, 0.0, tol_mean, false});
       checks.push_back({"interface_max_distance_dx_t" + std::to_string(t), d.second, 0.0, 5 * tol_mean, false});
+    }
+    // Tip heights against the reference's, within the same number of spacings as the mean
+    // distance (2 at t = 1 and 3, 4 at t = 5).
+    for (const auto& [t, tp] : tips) {
+      const double tol = (t == 5 ? 4.0 : 2.0) * cfg.dx;
+      checks.push_back({"spike_tip_y_t" + std::to_string(t), tp.spike, tp.spike_ref, tol, false});
+      checks.push_back({"bubble_tip_y_t" + std::to_string(t), tp.bubble, tp.bubble_ref, tol, false});
     }
     if (dist.size() != 3) checks.push_back({"snapshots_t1_t3_t5", double(dist.size()), 3.0, 0.0, false});
     return checks;
