@@ -108,7 +108,7 @@ class Runner {
           ckpt_index = next_multiple(s_.time(), ckpt_dt, eps);
         }
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress.update(s_.time(), s_.steps(), s_.dt(),
+        progress.update(s_.time(), s_.steps(), s_.dt(), step_limit_name(s_.step_limit()),
                         el > 0 ? double(s_.fluid().size()) * double(s_.steps() - first_step) / el : 0);
         if (io::interrupt_requested()) {
           if (!at_out) {

@@ -33,6 +33,16 @@ namespace sphase {
 /// Which limit set the current time step (reported in logs).
 enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum };
 
+inline const char* step_limit_name(StepLimit l) {
+  switch (l) {
+    case StepLimit::Viscous: return "viscous";
+    case StepLimit::BodyForce: return "body_force";
+    case StepLimit::Maximum: return "maximum";
+    case StepLimit::Acoustic: break;
+  }
+  return "acoustic";
+}
+
 /// Most phases a case may define.
 inline constexpr std::size_t kMaxPhases = 8;
 

@@ -116,16 +116,6 @@ void read_arrays(const CheckpointReader& r, const std::string& group, Set& set) 
   });
 }
 
-inline const char* step_limit_name(StepLimit l) {
-  switch (l) {
-    case StepLimit::Viscous: return "viscous";
-    case StepLimit::BodyForce: return "body_force";
-    case StepLimit::Maximum: return "maximum";
-    case StepLimit::Acoustic: break;
-  }
-  return "acoustic";
-}
-
 }  // namespace detail
 
 /// Writes `state` and `info` (its dim and version are filled in) to `file`, atomically. If
@@ -141,7 +131,7 @@ void write_checkpoint(const std::filesystem::path& file, CheckpointInfo info, co
   arrays.push_back({"fluid", "x_at_build", detail::Element::Float64, D, state.x_at_build.size(), state.x_at_build.data()});
   detail::add_arrays(arrays, "walls", state.walls);
   const detail::Scalars sc{state.time, state.dt, state.dt_initial, state.steps, state.list_builds,
-                           detail::step_limit_name(state.limit)};
+                           step_limit_name(state.limit)};
   detail::write_checkpoint_file(file, previous, info, sc, arrays);
 }
 
@@ -170,7 +160,7 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file, std::string_vie
   c.state.list_builds = sc.list_builds;
   bool known = false;
   for (StepLimit l : {StepLimit::Acoustic, StepLimit::Viscous, StepLimit::BodyForce, StepLimit::Maximum})
-    if (sc.step_limit == detail::step_limit_name(l)) {
+    if (sc.step_limit == step_limit_name(l)) {
       c.state.limit = l;
       known = true;
     }

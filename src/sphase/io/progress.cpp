@@ -23,7 +23,7 @@ Progress::Progress(double t_end, bool quiet)
     : t_end_(t_end), quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
-void Progress::update(double t, long step, double dt, double particle_steps_per_s) {
+void Progress::update(double t, long step, double dt, const char* dt_limit, double particle_steps_per_s) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
@@ -36,13 +36,13 @@ void Progress::update(double t, long step, double dt, double particle_steps_per_
     const int width = 28, filled = static_cast<int>(frac * width);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(static_cast<std::size_t>(width), '.');
-    std::fprintf(stderr, "\r[%s] %5.1f%%  t=%.4g/%.4g  step %ld  dt=%.3g  %.3g Mpart-steps/s  ETA %s   ",
-                 bar.c_str(), 100 * frac, t, t_end_, step, dt, particle_steps_per_s / 1e6,
+    std::fprintf(stderr, "\r[%s] %5.1f%%  t=%.4g/%.4g  step %ld  dt=%.3g (%s)  %.3g Mpart-steps/s  ETA %s   ",
+                 bar.c_str(), 100 * frac, t, t_end_, step, dt, dt_limit, particle_steps_per_s / 1e6,
                  format_duration(eta).c_str());
     printed_ = true;
   } else {
-    std::fprintf(stderr, "sphase: t=%.6g/%.6g (%.1f%%) step %ld dt=%.4g %.4g Mpart-steps/s elapsed %s ETA %s\n",
-                 t, t_end_, 100 * frac, step, dt, particle_steps_per_s / 1e6,
+    std::fprintf(stderr, "sphase: t=%.6g/%.6g (%.1f%%) step %ld dt=%.4g (%s) %.4g Mpart-steps/s elapsed %s ETA %s\n",
+                 t, t_end_, 100 * frac, step, dt, dt_limit, particle_steps_per_s / 1e6,
                  format_duration(elapsed).c_str(), format_duration(eta).c_str());
   }
   std::fflush(stderr);

@@ -9,8 +9,9 @@ namespace sphase::io {
 class Progress {
  public:
   Progress(double t_end, bool quiet);
-  /// Called after every step; prints at most every 0.2 s (terminal) or 5 s (log).
-  void update(double t, long step, double dt, double particle_steps_per_s);
+  /// Called after every step; prints at most every 0.2 s (terminal) or 5 s (log). `dt_limit`
+  /// names the limit that set dt (acoustic, viscous, body_force, maximum).
+  void update(double t, long step, double dt, const char* dt_limit, double particle_steps_per_s);
   void finish();
 
  private:
