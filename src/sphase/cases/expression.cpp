@@ -162,14 +162,22 @@ class Parser {
   }
   static std::string col(std::size_t p) { return std::to_string(p + 1); }
 
+  // 'text' (built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string).
+  static std::string quoted(std::string_view text) {
+    std::string out(1, '\'');
+    out.append(text);
+    out.push_back('\'');
+    return out;
+  }
+
   std::string token_at(std::size_t p) const {
     if (p >= s_.size()) return "end";
     if (is_name_char(s_[p])) {
       std::size_t e = p;
       while (e < s_.size() && is_name_char(s_[e])) ++e;
-      return "'" + std::string(s_.substr(p, e - p)) + "'";
+      return quoted(s_.substr(p, e - p));
     }
-    return "'" + std::string(1, s_[p]) + "'";
+    return quoted(s_.substr(p, 1));
   }
 
   void skip_ws() {
@@ -324,7 +332,7 @@ class Parser {
     const Function* f = find_function(name);
     if (!f) {
       if (std::find(vars_.begin(), vars_.end(), name) != vars_.end() || name == "pi" || name == "e")
-        fail("'" + std::string(name) + "' at column " + col(start) +
+        fail(quoted(name) + " at column " + col(start) +
              " is not a function; write '*' to multiply, as in " + std::string(name) + "*(...)");
       fail("unknown function '" + std::string(name) + "' at column " + col(start) + "; functions: " + function_list());
     }
