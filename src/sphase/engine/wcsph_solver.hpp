@@ -403,10 +403,12 @@ class WcsphSolver {
     fluid_pair_j_.resize(fluid_nbrs_.entry_count());
     fluid_pair_n_.resize(n);
     wall_pair_f_.resize(wall_nbrs_.entry_count());
+    wall_pair_w_.resize(wall_nbrs_.entry_count());
     wall_pair_j_.resize(wall_nbrs_.entry_count());
     wall_pair_n_.resize(n);
     Real* ff = fluid_pair_f_.data();
     Real* fw = wall_pair_f_.data();
+    Real* ww = wall_pair_w_.data();
     std::uint32_t* fj = fluid_pair_j_.data();
     std::uint32_t* fwj = wall_pair_j_.data();
     scalar_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
@@ -447,6 +449,7 @@ class WcsphSolver {
           si += NumberDensityHuAdams2006::pair(w);
           fwj[cw] = w_idx;
           fw[cw] = f;
+          ww[cw] = w;
           cw += r2 < r2max;
         }
         wall_pair_n_[i] = static_cast<std::uint32_t>(cw - wall_nbrs_.begin(i));
@@ -467,12 +470,38 @@ class WcsphSolver {
     pairs_ = pairs;
   }
 
+  // Continuity form: volume and pressure from the advanced density, and the fluid–wall pairs
+  // within the support (W, (dW/dr)/r, compacted as in the number-density pass) for the wall
+  // and force passes.
   void state_from_density() {
     const std::size_t n = fluid_.size();
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
-      fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+    const VecD* x = fluid_.x.data();
+    const VecD* xw = walls_.x.data();
+    const Real r2max = support_ * support_;
+    const std::uint32_t* ws = wall_nbrs_.neighbors();
+    wall_pair_f_.resize(wall_nbrs_.entry_count());
+    wall_pair_w_.resize(wall_nbrs_.entry_count());
+    wall_pair_j_.resize(wall_nbrs_.entry_count());
+    wall_pair_n_.resize(n);
+    #pragma omp parallel
+    {
+      const Kernel kern = kernel_;
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
+        fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
+        std::size_t cw = wall_nbrs_.begin(i);
+        for (std::size_t k = cw, e = wall_nbrs_.end(i); k < e; ++k) {
+          const Real r2 = norm2(box_.min_image(x[i] - xw[ws[k]]));
+          Real w, f;
+          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
+          wall_pair_j_[cw] = ws[k];
+          wall_pair_w_[cw] = w;
+          wall_pair_f_[cw] = f;
+          cw += r2 < r2max;
+        }
+        wall_pair_n_[i] = static_cast<std::uint32_t>(cw - wall_nbrs_.begin(i));
+      }
     }
     pairs_ = continuity_pairs_;  // the density-rate pass of this step
   }
@@ -481,34 +510,57 @@ class WcsphSolver {
   /// the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
   /// sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into the
   /// pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
+  // Computed from the fluid side over the fluid–wall pairs kept by the density (or state) pass,
+  // added into per-thread wall accumulators and merged in thread order.
   void wall_pass() {
+    using Acc = typename WallAdami2012<D>::Accumulator;
+    const std::size_t n = fluid_.size();
     const std::size_t nw = walls_.size();
     const std::size_t nph = eos_.size();
-    const auto& x = fluid_.x;
+    const std::size_t slots = nph > 1 ? nph + 1 : 1;  // [0] all phases, [1 + k] phase k
+    const VecD* x = fluid_.x.data();
+    const VecD* xw = walls_.x.data();
     const VecD body = gravity_.at(time_);
     wall_phase_pressure_.resize(nw * nph);
+    wall_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint64_t pairs = 0;
-    #pragma omp parallel for schedule(static) reduction(+ : pairs)
-    for (std::size_t w = 0; w < nw; ++w) {
-      using Acc = typename WallAdami2012<D>::Accumulator;
-      Acc acc;
-      std::array<Acc, kMaxPhases> per_phase{};
-      fluid_cells_.for_each_neighbor(walls_.x[w], x, support_, [&](std::uint32_t f, const VecD& r_wf, Real r2) {
-        const Real wgt = kernel_.value(std::sqrt(r2));
-        acc.add(wgt, fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
-        if (nph > 1) per_phase[fluid_.phase[f]].add(wgt, fluid_.p[f], fluid_.rho[f], r_wf, fluid_.v[f]);
-        ++pairs;
-      });
-      const Real p_all = WallAdami2012<D>::pressure(acc, body, cfg_.background_pressure);
-      walls_.p[w] = p_all;
-      for (std::size_t k = 0; k < nph; ++k)
-        wall_phase_pressure_[w * nph + k] = nph > 1 ? WallAdami2012<D>::pressure(per_phase[k], body, p_all) : p_all;
-      walls_.v_ghost[w] = walls_.no_slip[w] ? WallAdami2012<D>::ghost_velocity(acc, walls_.v_wall[w])
-                                            : walls_.v_wall[w];
+    #pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Acc>& mine = wall_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+      mine.assign(nw * slots, Acc{});
+      std::uint64_t np = 0;
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        const Real p_i = fluid_.p[i], rho_i = fluid_.rho[i];
+        const VecD xi = x[i], vi = fluid_.v[i];
+        const std::size_t ph = 1 + static_cast<std::size_t>(fluid_.phase[i]);
+        const std::size_t b0 = wall_nbrs_.begin(i), e0 = b0 + wall_pair_n_[i];
+        for (std::size_t c = b0; c < e0; ++c) {
+          const std::uint32_t w = wall_pair_j_[c];
+          const Real wgt = wall_pair_w_[c];
+          const VecD r_wf = box_.min_image(xw[w] - xi);
+          mine[w * slots].add(wgt, p_i, rho_i, r_wf, vi);
+          if (slots > 1) mine[w * slots + ph].add(wgt, p_i, rho_i, r_wf, vi);
+        }
+        np += e0 - b0;
+      }
+      pairs += np;
+      const int nt = omp_get_num_threads();
+      #pragma omp for schedule(static)
+      for (std::size_t w = 0; w < nw; ++w) {
+        std::array<Acc, kMaxPhases + 1> acc{};
+        for (int t = 0; t < nt; ++t)
+          for (std::size_t k = 0; k < slots; ++k) acc[k].merge(wall_scratch_[static_cast<std::size_t>(t)][w * slots + k]);
+        const Real p_all = WallAdami2012<D>::pressure(acc[0], body, cfg_.background_pressure);
+        walls_.p[w] = p_all;
+        for (std::size_t k = 0; k < nph; ++k)
+          wall_phase_pressure_[w * nph + k] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + k], body, p_all) : p_all;
+        walls_.v_ghost[w] = walls_.no_slip[w] ? WallAdami2012<D>::ghost_velocity(acc[0], walls_.v_wall[w])
+                                              : walls_.v_wall[w];
+      }
     }
     pairs_ += pairs;
   }
-
 
   // Pressure (eq. 15 or the density-weighted form) and viscous (eq. 16) forces from fluid and
   // wall neighbours, then a = F/m + g (− settling damping). Fluid pairs are visited once (half
@@ -533,7 +585,6 @@ class WcsphSolver {
     const Real* volw = walls_.vol.data();
     const std::int32_t* noslip = walls_.no_slip.data();
     const std::uint32_t* js = fluid_nbrs_.neighbors();
-    const std::uint32_t* ws = wall_nbrs_.neighbors();
     const bool cached = cfg_.density == DensityMethod::Summation;
     const Real* ff = fluid_pair_f_.data();
     const Real* fw = wall_pair_f_.data();
@@ -592,21 +643,18 @@ class WcsphSolver {
         if (cached) {
           const std::size_t b0 = fluid_nbrs_.begin(i), e0 = b0 + fluid_pair_n_[i];
           for (std::size_t c = b0; c < e0; ++c) fluid_pair(fj[c], ff[c]);
-          const std::size_t b1 = wall_nbrs_.begin(i), e1 = b1 + wall_pair_n_[i];
-          for (std::size_t c = b1; c < e1; ++c) wall_pair(fwj[c], fw[c]);
-          np += 2 * fluid_pair_n_[i] + wall_pair_n_[i];
+          np += 2 * fluid_pair_n_[i];
         } else {
           for (std::size_t k = fluid_nbrs_.begin(i), e = fluid_nbrs_.end(i); k < e; ++k) {
             const Real r2 = norm2(box_.min_image(xi - x[js[k]]));
             fluid_pair(js[k], kernel_f(r2));
             np += 2 * (r2 < r2max);
           }
-          for (std::size_t k = wall_nbrs_.begin(i), e = wall_nbrs_.end(i); k < e; ++k) {
-            const Real r2 = norm2(box_.min_image(xi - xw[ws[k]]));
-            wall_pair(ws[k], kernel_f(r2));
-            np += r2 < r2max;
-          }
         }
+        // Fluid–wall pairs: kept by the density pass (summation) or the state pass (continuity).
+        const std::size_t b1 = wall_nbrs_.begin(i), e1 = b1 + wall_pair_n_[i];
+        for (std::size_t c = b1; c < e1; ++c) wall_pair(fwj[c], fw[c]);
+        np += wall_pair_n_[i];
         fa[i] += fi;
       }
       pairs += np;
@@ -705,8 +753,9 @@ class WcsphSolver {
   // Pairs within the support found by the density pass, compacted to the front of each
   // particle's list slots: neighbour, (dW/dr)/r, and the count per particle.
   std::vector<std::uint32_t> fluid_pair_j_, wall_pair_j_;
-  std::vector<Real> fluid_pair_f_, wall_pair_f_;
+  std::vector<Real> fluid_pair_f_, wall_pair_f_, wall_pair_w_;
   std::vector<std::uint32_t> fluid_pair_n_, wall_pair_n_;
+  std::vector<std::vector<typename WallAdami2012<D>::Accumulator>> wall_scratch_;
   std::vector<std::vector<Real>> scalar_scratch_;  // per-thread accumulators of the symmetric passes
   std::vector<std::vector<VecD>> vector_scratch_;
   std::vector<VecD> x_at_build_;            // positions when the lists were built

@@ -22,6 +22,13 @@ struct WallAdami2012 {
       sum_rho_r_w += (rho_f * w) * r_wf;
       sum_vw += w * v_f;
     }
+    /// Adds the sums of another accumulator (partial sums over different fluid particles).
+    void merge(const Accumulator& o) {
+      sum_w += o.sum_w;
+      sum_pw += o.sum_pw;
+      sum_rho_r_w += o.sum_rho_r_w;
+      sum_vw += o.sum_vw;
+    }
   };
 
   /// Wall pressure from the fluid, including the body force minus the wall's acceleration.
