@@ -152,6 +152,11 @@ int run_restart(const std::filesystem::path& file, const std::vector<std::string
     std::printf("sphase: case %s restarted from %s at t = %.6g (step %ld), %d-D, output to %s, %d threads\n",
                 lc.config.name.c_str(), file.string().c_str(), solver.time(), solver.steps(), D, out.string().c_str(),
                 omp_get_max_threads());
+    if (ck.info.threads > 0 && ck.info.threads != omp_get_max_threads())
+      std::printf("sphase: note: the checkpoint was written by a run with %d threads; with %d the continuation "
+                  "differs from that run in the last bits (the symmetric passes sum per thread); use --threads %d "
+                  "for a bit-identical continuation\n",
+                  ck.info.threads, omp_get_max_threads(), ck.info.threads);
     if (solver.time() >= lc.config.t_end * (1 - 1e-9))
       std::printf("sphase: the checkpoint is at or past time.end = %.6g; continue with --set time.end=...\n",
                   lc.config.t_end);

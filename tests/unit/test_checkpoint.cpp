@@ -160,6 +160,7 @@ TEST(Checkpoint, EveryFieldAndScalarRoundTripsExactly) {
   info.kernel = "wendland_c2";
   info.parameters = "# parameters\nname = \"box \\\"1\\\"\"\n[time]\nend = 0.1\n\xc3\xa9\n";
   info.next_output_index = 17;
+  info.threads = 3;
   io::write_checkpoint<2>(dir / "c.h5", info, st);
   EXPECT_EQ(io::test_support::count_temporary_files(dir.path()), 0);
 
@@ -178,6 +179,7 @@ TEST(Checkpoint, EveryFieldAndScalarRoundTripsExactly) {
   EXPECT_EQ(back.info.dim, 2);
   EXPECT_EQ(back.info.version, io::kCheckpointVersion);
   EXPECT_EQ(back.info.next_output_index, 17);
+  EXPECT_EQ(back.info.threads, 3);
   const auto header = io::read_checkpoint_info(dir / "c.h5");
   EXPECT_EQ(header.parameters, info.parameters);
 

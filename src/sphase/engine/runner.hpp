@@ -4,6 +4,8 @@
 // checkpoint_prev.h5), progress, Ctrl-C (writes the state, reports Interrupted) and
 // instabilities (writes the last state, keeps the last good checkpoint, then rethrows with the
 // diagnostic). A run restored from a checkpoint continues the series of its output folder.
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -204,6 +206,7 @@ class Runner {
     info.kernel = Kernel::name;
     info.parameters = opt_.resolved_parameters;
     info.next_output_index = file_index_;
+    info.threads = omp_get_max_threads();
     io::write_checkpoint<D>(opt_.output_dir / "checkpoint.h5", info, s_.state(), opt_.output_dir / "checkpoint_prev.h5");
     checkpoint_step_ = s_.steps();
   }

@@ -171,6 +171,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
       w.attribute(root, "list_builds", sc.list_builds);
       w.attribute(root, "step_limit", sc.step_limit);
       w.attribute(root, "next_output_index", info.next_output_index);
+      w.attribute(root, "threads", static_cast<long>(info.threads));
       w.string_dataset(root, "parameters", info.parameters);
       for (const char* group : {"fluid", "walls"}) {
         Handle g(H5Gcreate2(root, group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -266,6 +267,10 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file) : file_(fi
     scalars_.step_limit = string_attr("step_limit");
     number_attr("next_output_index", H5T_NATIVE_INT64, &v, H5T_INTEGER);
     info_.next_output_index = static_cast<long>(v);
+    if (H5Aexists(id_, "threads") > 0) {
+      number_attr("threads", H5T_NATIVE_INT64, &v, H5T_INTEGER);
+      info_.threads = static_cast<int>(v);
+    }
     if (H5Lexists(id_, "parameters", H5P_DEFAULT) <= 0) fail("dataset 'parameters' is missing");
     Handle d(H5Dopen2(id_, "parameters", H5P_DEFAULT), H5Dclose);
     if (!d.ok()) fail("cannot open dataset 'parameters'");

@@ -2,7 +2,8 @@
 // Checkpoint files (HDF5): everything a run needs to continue bit for bit. Layout, format
 // version 1:
 //   /                attributes format = "sphase checkpoint", version, dimension, kernel, time,
-//                    dt, dt_initial, step, list_builds, step_limit, next_output_index
+//                    dt, dt_initial, step, list_builds, step_limit, next_output_index, threads
+//                    (threads: optional on reading)
 //   /parameters      string: the case's resolved parameters (TOML)
 //   /fluid/<field>   one dataset per fluid field of particle_set.hpp, [n] or [n][D], plus
 //                    /fluid/x_at_build (positions at the last neighbour-list build)
@@ -30,6 +31,7 @@ struct CheckpointInfo {
   std::string kernel;          // kernel name, e.g. "wendland_c2"
   std::string parameters;      // the case's resolved parameters (TOML); may be empty
   long next_output_index = 0;  // number of the next fluid_NNNNNN.vtp of the run's series
+  int threads = 0;             // OpenMP threads of the run that wrote it (0: not recorded)
 };
 
 template <int D>
