@@ -201,6 +201,7 @@ class WcsphSolver {
     std::uint64_t pairs = 0;
     #pragma omp parallel reduction(+ : pairs)
     {
+      const Kernel kern = kernel_;
       std::vector<Real>& mine = scalar_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
       mine.assign(n, 0);
       Real* div = mine.data();
@@ -210,25 +211,28 @@ class WcsphSolver {
         Real di = 0;
         const VecD xi = x[i], ui = v[i];
         const Real vi = vol[i];
+        // Branch-free over the lists: (dW/dr)/r is 0 beyond the support, and r = 0 gives ∇W = 0.
         for (std::size_t k = fluid_nbrs_.begin(i), e = fluid_nbrs_.end(i); k < e; ++k) {
           const std::uint32_t j = js[k];
           const VecD r = box_.min_image(xi - x[j]);
           const Real r2 = norm2(r);
-          if (r2 >= r2max || r2 == 0) continue;
+          Real w, f;
+          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
           // Each pair once: b's term has u_ba·∇_b W_ba = u_ab·∇_a W_ab.
-          const VecD grad = r * kernel_.derivative_over_r(std::sqrt(r2));
+          const VecD grad = r * f;
           const VecD uab = ui - v[j];
           di += ContinuityColagrossi2003::pair(uab, grad, vol[j]);
           div[j] += ContinuityColagrossi2003::pair(uab, grad, vi);
-          np += 2;
+          np += 2 * (r2 < r2max);
         }
         for (std::size_t k = wall_nbrs_.begin(i), e = wall_nbrs_.end(i); k < e; ++k) {
           const std::uint32_t w = ws[k];
           const VecD r = box_.min_image(xi - xw[w]);
           const Real r2 = norm2(r);
-          if (r2 >= r2max || r2 == 0) continue;
-          di += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * kernel_.derivative_over_r(std::sqrt(r2))), volw[w]);
-          ++np;
+          Real wk, f;
+          kern.value_and_derivative_over_r(std::sqrt(r2), wk, f);
+          di += ContinuityColagrossi2003::pair(VecD(ui - vw[w]), VecD(r * f), volw[w]);
+          np += r2 < r2max;
         }
         div[i] += di;
       }

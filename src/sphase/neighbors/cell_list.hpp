@@ -87,10 +87,12 @@ class CellList {
     return order_;
   }
 
-  /// Calls f(j, r_ij, r²) for every point j (in sorted order) with |r_ij| < radius, where
-  /// r_ij = xi − x_j (nearest periodic image). `xs` are the sorted positions.
+  /// Calls f(j, r_ij, r²) for every point j ≥ first (in sorted order) with |r_ij| < radius,
+  /// where r_ij = xi − x_j (nearest periodic image). `xs` are the sorted positions. With
+  /// first = i + 1 (half lists) the cells before i's own are skipped as empty ranges.
   template <class F>
-  void for_each_neighbor(const Vec<D>& xi, const std::vector<Vec<D>>& xs, Real radius, F&& f) const {
+  void for_each_neighbor(const Vec<D>& xi, const std::vector<Vec<D>>& xs, Real radius, F&& f,
+                         std::uint32_t first = 0) const {
     const Real r2max = radius * radius;
     std::array<int, D> ci;
     for (int d = 0; d < D; ++d) ci[d] = cell_coord(xi, d);
@@ -101,13 +103,13 @@ class CellList {
         const std::size_t row = static_cast<std::size_t>(cy) * ncell_[0];
         if (contiguous_x(ci[0])) {  // the three cells of the row are one index range
           visit_range(row + std::max(ci[0] - 1, 0), row + std::min(ci[0] + 1, ncell_[0] - 1),
-                      Vec<D>{{xi[0], xi[1] - sy}}, xs, r2max, f);
+                      Vec<D>{{xi[0], xi[1] - sy}}, xs, r2max, f, first);
           continue;
         }
         for (int ox = -1; ox <= 1; ++ox) {
           Real sx; int cx;
           if (!neighbour_cell(0, ci[0] + ox, cx, sx)) continue;
-          visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy}}, xs, r2max, f);
+          visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy}}, xs, r2max, f, first);
         }
       }
     } else {
@@ -120,13 +122,13 @@ class CellList {
           const std::size_t row = (static_cast<std::size_t>(cz) * ncell_[1] + cy) * ncell_[0];
           if (contiguous_x(ci[0])) {
             visit_range(row + std::max(ci[0] - 1, 0), row + std::min(ci[0] + 1, ncell_[0] - 1),
-                        Vec<D>{{xi[0], xi[1] - sy, xi[2] - sz}}, xs, r2max, f);
+                        Vec<D>{{xi[0], xi[1] - sy, xi[2] - sz}}, xs, r2max, f, first);
             continue;
           }
           for (int ox = -1; ox <= 1; ++ox) {
             Real sx; int cx;
             if (!neighbour_cell(0, ci[0] + ox, cx, sx)) continue;
-            visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy, xi[2] - sz}}, xs, r2max, f);
+            visit_cell(row + cx, Vec<D>{{xi[0] - sx, xi[1] - sy, xi[2] - sz}}, xs, r2max, f, first);
           }
         }
       }
@@ -152,9 +154,10 @@ class CellList {
   bool contiguous_x(int cx) const { return !box_.periodic[0] || (cx >= 1 && cx + 1 < ncell_[0]); }
 
   template <class F>
-  void visit_range(std::size_t c0, std::size_t c1, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F& f) const {
+  void visit_range(std::size_t c0, std::size_t c1, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F& f,
+                   std::uint32_t first) const {
     const std::uint32_t end = cell_start_[c1 + 1];
-    for (std::uint32_t j = cell_start_[c0]; j < end; ++j) {
+    for (std::uint32_t j = std::max(cell_start_[c0], first); j < end; ++j) {
       const Vec<D> r = xq - xs[j];
       const Real r2 = norm2(r);
       if (r2 < r2max) f(j, r, r2);
@@ -162,9 +165,10 @@ class CellList {
   }
 
   template <class F>
-  void visit_cell(std::size_t c, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F& f) const {
+  void visit_cell(std::size_t c, const Vec<D>& xq, const std::vector<Vec<D>>& xs, Real r2max, F& f,
+                  std::uint32_t first) const {
     const std::uint32_t end = cell_start_[c + 1];
-    for (std::uint32_t j = cell_start_[c]; j < end; ++j) {
+    for (std::uint32_t j = std::max(cell_start_[c], first); j < end; ++j) {
       const Vec<D> r = xq - xs[j];
       const Real r2 = norm2(r);
       if (r2 < r2max) f(j, r, r2);

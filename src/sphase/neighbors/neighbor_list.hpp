@@ -45,11 +45,13 @@ class NeighborList {
       for (std::size_t q = lo; q < hi; ++q) {
         const std::size_t start = local.size();
         on_start(q);
-        cells.for_each_neighbor(xq[q], xs, radius, [&](std::uint32_t j, const Vec<D>& r, Real r2) {
-          if (half_ && j <= q) return;
-          local.push_back(j);
-          on_pair(q, j, r, r2);
-        });
+        cells.for_each_neighbor(
+            xq[q], xs, radius,
+            [&](std::uint32_t j, const Vec<D>& r, Real r2) {
+              local.push_back(j);
+              on_pair(q, j, r, r2);
+            },
+            half_ ? static_cast<std::uint32_t>(q + 1) : 0);  // half: only j > q is visited
         counts.push_back(local.size() - start);
         on_done(q);
       }
