@@ -2,7 +2,7 @@
 # its last checkpoint is one from before the instability.
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${SPHASE} run rayleigh_taylor --quiet --set eos.sound_speed=2 --set time.cfl=1.0
-                        --set body_force.initial_pressure=uniform
+                        --set body_force.initial_pressure=uniform --set particles.resolution=30
                         --set time.end=2 --set output.checkpoint_interval=0.02 --output ${WORK}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
