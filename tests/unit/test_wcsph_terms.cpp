@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sphase/engine/wcsph_solver.hpp"
+#include "sphase/cases/lattice_fill.hpp"
 #include "sphase/kernels/kernels.hpp"
 
 using namespace sphase;
@@ -236,5 +237,138 @@ TEST(WcsphSolver, VerletSkinGivesTheSameMotionAsRebuildingEveryStep) {
   for (std::size_t i = 0; i < xa.size(); ++i) {
     EXPECT_NEAR(xa[i][0], xb[i][0], 1e-9);
     EXPECT_NEAR(xa[i][1], xb[i][1], 1e-9);
+  }
+}
+
+namespace {
+
+// Straightforward O(N²) gathers of the solver's state after evaluate(): density (summation),
+// volume and pressure, the wall pressures and ghost velocities, and the accelerations. The
+// solver's passes (half lists, per-thread accumulators, kept pairs, wall pass from the fluid
+// side) must reproduce them to round-off.
+void check_against_brute_force(DensityMethod density, PressureTerm pressure, int threads) {
+  const double dx = 0.05;
+  SimulationConfig c = two_phase_open_box(dx);
+  c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.boundary[1] = {BoundaryKind::NoSlip, BoundaryKind::FreeSlip};
+  c.gravity = {0.3, -1.0};
+  c.density = density;
+  c.pressure_term = pressure;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto fl = jittered_lattice(dx, 0.15, rng, [](int i, int j) { return (i * 7 + j * 3) % 5 == 0 ? 1 : 0; });
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, cases::fill_walls<2>(c));
+  auto& f = s.fluid();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.v[i] = Vec<2>{{u(rng), u(rng)}};
+    if (density == DensityMethod::Continuity) f.rho[i] *= 1 + 0.01 * u(rng);
+  }
+  s.evaluate();
+  omp_set_num_threads(saved);
+
+  const auto& k = s.kernel();
+  const auto& w = s.walls();
+  const auto& eos = s.eos();
+  const Real support = k.support();
+  const std::size_t n = f.size(), nw = w.size(), nph = c.phases.size();
+  auto sep = [&](const Vec<2>& a, const Vec<2>& b) { return s.box().min_image(Vec<2>(a - b)); };
+  // Density, volume, pressure.
+  std::vector<double> rho(n), vol(n), p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (density == DensityMethod::Summation) {
+      double sigma = 0;
+      for (std::size_t j = 0; j < n; ++j) sigma += k.value(norm(sep(f.x[i], f.x[j])));
+      for (std::size_t b = 0; b < nw; ++b) sigma += k.value(norm(sep(f.x[i], w.x[b])));
+      rho[i] = f.mass[i] * sigma;
+      vol[i] = 1 / sigma;
+    } else {
+      rho[i] = f.rho[i];
+      vol[i] = f.mass[i] / f.rho[i];
+    }
+    p[i] = eos[f.phase[i]].pressure(rho[i]);
+    EXPECT_NEAR(f.rho[i], rho[i], 1e-12 * rho[i]);
+    EXPECT_NEAR(f.vol[i], vol[i], 1e-12 * vol[i]);
+  }
+  // Walls: all phases and per phase.
+  const Vec<2> g{{c.gravity[0], c.gravity[1]}};
+  std::vector<double> pw(nw), pw_phase(nw * nph);
+  std::vector<Vec<2>> ghost(nw);
+  double p_scale = 0;
+  for (std::size_t b = 0; b < nw; ++b) {
+    WallAdami2012<2>::Accumulator all;
+    std::vector<WallAdami2012<2>::Accumulator> by_phase(nph);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec<2> r = sep(w.x[b], f.x[i]);
+      if (norm(r) >= support) continue;
+      const double wgt = k.value(norm(r));
+      all.add(wgt, p[i], rho[i], r, f.v[i]);
+      by_phase[f.phase[i]].add(wgt, p[i], rho[i], r, f.v[i]);
+    }
+    pw[b] = WallAdami2012<2>::pressure(all, g, c.background_pressure);
+    for (std::size_t q = 0; q < nph; ++q) pw_phase[b * nph + q] = WallAdami2012<2>::pressure(by_phase[q], g, pw[b]);
+    ghost[b] = w.no_slip[b] ? WallAdami2012<2>::ghost_velocity(all, w.v_wall[b]) : w.v_wall[b];
+    p_scale = std::max(p_scale, std::abs(pw[b]));
+  }
+  for (std::size_t b = 0; b < nw; ++b) {
+    EXPECT_NEAR(w.p[b], pw[b], 1e-12 * p_scale) << "wall " << b;
+    EXPECT_NEAR(w.v_ghost[b][0], ghost[b][0], 1e-12);
+    EXPECT_NEAR(w.v_ghost[b][1], ghost[b][1], 1e-12);
+  }
+  // Accelerations.
+  const double eta2 = 1e-4 * k.h * k.h;
+  double a_scale = 0;
+  std::vector<Vec<2>> acc(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec<2> force{};
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec<2> r = sep(f.x[i], f.x[j]);
+      const double rr = norm(r);
+      if (j == i || rr >= support) continue;
+      const Vec<2> grad = r * k.derivative_over_r(rr);
+      force += pressure == PressureTerm::DensityWeighted
+                   ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad)
+                   : PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
+      const double mu = ViscousHuAdams2006::pair_viscosity(c.phases[f.phase[i]].viscosity, c.phases[f.phase[j]].viscosity);
+      force += ViscousHuAdams2006::pair_force(mu, vol[i], vol[j], rr * rr * k.derivative_over_r(rr), rr * rr, eta2,
+                                              Vec<2>(f.v[i] - f.v[j]));
+    }
+    for (std::size_t b = 0; b < nw; ++b) {
+      const Vec<2> r = sep(f.x[i], w.x[b]);
+      const double rr = norm(r);
+      if (rr >= support) continue;
+      const Vec<2> grad = r * k.derivative_over_r(rr);
+      const double pb = pw_phase[b * nph + static_cast<std::size_t>(f.phase[i])];
+      force += pressure == PressureTerm::DensityWeighted
+                   ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], pb, eos[f.phase[i]].density(pb), w.vol[b], grad)
+                   : PressureHuAdams2006::pair_force(p[i], vol[i], pb, w.vol[b], grad);
+      if (w.no_slip[b])
+        force += ViscousHuAdams2006::pair_force(c.phases[f.phase[i]].viscosity, vol[i], w.vol[b], rr * rr * k.derivative_over_r(rr),
+                                                rr * rr, eta2, Vec<2>(f.v[i] - ghost[b]));
+    }
+    acc[i] = force / f.mass[i] + g;
+    a_scale = std::max(a_scale, norm(acc[i]));
+  }
+  ASSERT_GT(a_scale, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(f.a[i][0], acc[i][0], 1e-11 * a_scale) << "particle " << f.id[i];
+    EXPECT_NEAR(f.a[i][1], acc[i][1], 1e-11 * a_scale) << "particle " << f.id[i];
+  }
+}
+
+}  // namespace
+
+TEST(WcsphSolver, PassesEqualBruteForceGathersSummation) {
+  for (int threads : {1, 2, 3}) {
+    check_against_brute_force(DensityMethod::Summation, PressureTerm::HuAdams2006, threads);
+    check_against_brute_force(DensityMethod::Summation, PressureTerm::DensityWeighted, threads);
+  }
+}
+
+TEST(WcsphSolver, PassesEqualBruteForceGathersContinuity) {
+  for (int threads : {1, 2}) {
+    check_against_brute_force(DensityMethod::Continuity, PressureTerm::HuAdams2006, threads);
+    check_against_brute_force(DensityMethod::Continuity, PressureTerm::DensityWeighted, threads);
   }
 }
