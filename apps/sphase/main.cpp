@@ -74,7 +74,7 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
   print_result(r, out);
   if (lc.config.name == "rayleigh_taylor")
     std::printf("sphase: plot the interface against Grenier et al. (2009) with `sphase validate rayleigh_taylor`\n");
-  return r.status == RunResult::Status::Interrupted ? 130 : 0;
+  return r.status == RunResult::Status::Interrupted ? io::interrupt_exit_status() : 0;
 }
 
 // Keys --set may change on a restart: when the run stops, what it writes, and how often.
@@ -165,7 +165,7 @@ int run_restart(const std::filesystem::path& file, const std::vector<std::string
     return runner.run();
   });
   print_result(r, out);
-  return r.status == RunResult::Status::Interrupted ? 130 : 0;
+  return r.status == RunResult::Status::Interrupted ? io::interrupt_exit_status() : 0;
 }
 
 int bench_case(const std::string& name, std::vector<std::string> sets, long steps) {

@@ -24,4 +24,12 @@ string(FIND "${out}" "restarted from" pos)
 if(NOT rc EQUAL 0 OR pos EQUAL -1)
   message(FATAL_ERROR "cannot restart from the checkpoint written on SIGINT (${rc}):\n${out}\n${err}")
 endif()
-message(STATUS "interrupt wrote the state and a checkpoint and exited 130")
+# SIGTERM (what a batch scheduler sends before killing a job) does the same, with status 143.
+file(REMOVE_RECURSE ${WORK}/term)
+execute_process(COMMAND timeout --preserve-status -s TERM 3 ${SPHASE} run rayleigh_taylor --quiet
+                        --set time.end=1000 --set output.interval=500 --output ${WORK}/term
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 143 OR NOT EXISTS ${WORK}/term/checkpoint.h5)
+  message(FATAL_ERROR "expected exit status 143 and a checkpoint after SIGTERM, got ${rc}\n${out}\n${err}")
+endif()
+message(STATUS "interrupt wrote the state and a checkpoint and exited 130 (SIGINT) / 143 (SIGTERM)")
