@@ -80,7 +80,8 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
 // Keys --set may change on a restart: when the run stops, what it writes, and how often.
 // Anything else would make the continuation a different run from the one checkpointed.
 const std::vector<std::string> kRestartKeys{"time.end", "time.max_steps", "output.interval", "output.diagnostics_interval",
-                                            "output.checkpoint_interval", "output.fields", "output.vtk",
+                                            "output.checkpoint_interval", "output.checkpoint_wall_interval",
+                                            "output.fields", "output.vtk",
                                             "stability.max_density_deviation", "stability.dt_collapse_factor"};
 
 std::string override_key(const std::string& assignment) {

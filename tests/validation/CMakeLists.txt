@@ -52,3 +52,9 @@ add_test(NAME cli_restart_is_bit_identical
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/restart
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.cmake)
 set_tests_properties(cli_restart_is_bit_identical PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Wall-clock checkpoints: written during the run, and a continuation from one is bit-identical.
+add_test(NAME cli_checkpoint_wall_interval
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/checkpoint_wall
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint_wall.cmake)
+set_tests_properties(cli_checkpoint_wall_interval PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -69,6 +69,7 @@ struct SimulationConfig {
   std::vector<std::string> output_fields{"velocity", "pressure", "density", "phase"};
   Real diagnostics_interval = 0;   // 0: same as the output interval [s]
   Real checkpoint_interval = 0;    // 0: checkpoints only on Ctrl-C and at the end [s]
+  Real checkpoint_wall_interval = 0;  // also a checkpoint after this much wall-clock time; 0: off [s]
   bool write_vtk = true;
 
   Real max_density_deviation = 0.5;   // stop when |ρ/ρ0 − 1| exceeds this [-]

@@ -88,6 +88,7 @@ class Runner {
     checkpoint_step_ = opt_.restart ? s_.steps() : -1;
 
     const auto start = std::chrono::steady_clock::now();
+    auto last_ckpt_wall = start;
     const long first_step = s_.steps();
     std::uint64_t pairs = 0;
     RunResult r;
@@ -108,6 +109,13 @@ class Runner {
         if (ckpt_dt > 0 && s_.time() >= ckpt_index * ckpt_dt - eps) {
           write_checkpoint();
           ckpt_index = next_multiple(s_.time(), ckpt_dt, eps);
+          last_ckpt_wall = std::chrono::steady_clock::now();
+        }
+        if (cfg.checkpoint_wall_interval > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - last_ckpt_wall).count() >=
+                cfg.checkpoint_wall_interval) {
+          write_checkpoint();  // wall-clock insurance for long runs; never changes the run
+          last_ckpt_wall = std::chrono::steady_clock::now();
         }
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         progress.update(s_.time(), s_.steps(), s_.dt(), step_limit_name(s_.step_limit()),

@@ -171,6 +171,7 @@ SimulationConfig read_case(CaseDocument& doc) {
     c.output_fields = out->strings("fields", c.output_fields, fluid_output_field_names());
     c.diagnostics_interval = out->real("diagnostics_interval", 0.0, Range::non_negative());
     c.checkpoint_interval = out->real("checkpoint_interval", 0.0, Range::non_negative());
+    c.checkpoint_wall_interval = out->real("checkpoint_wall_interval", 0.0, Range::non_negative());
     c.write_vtk = out->boolean("vtk", true);
   } else {
     c.output_interval = c.t_end / 50;
