@@ -57,3 +57,22 @@ TEST(HydrostaticInitialState, RejectsObliqueGravityAndGaps) {
   EXPECT_THROW(cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, 0.0}, 0.1, 50), Error);
   EXPECT_THROW(cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -1.0}, 0.1, 50), Error);  // gap of 3 dx
 }
+
+TEST(HydrostaticInitialState, ThreeDColumnsAlongZ) {
+  // Two columns at different (x, y), three liquid particles each, g along −z: every column gets
+  // the same densities, increasing downwards by ρ g dx per particle.
+  const double dx = 0.1, g = 9.81, pb = 50, rl = 1000;
+  std::vector<Vec<3>> x;
+  std::vector<std::int32_t> ph;
+  for (const auto& [cx, cy] : {std::pair{0.05, 0.05}, std::pair{0.15, 0.25}})
+    for (double z : {0.25, 0.05, 0.15}) {
+      x.push_back({cx, cy, z});
+      ph.push_back(0);
+    }
+  const auto eos = two_phases();
+  const auto rho = cases::hydrostatic_densities<3>(x, ph, eos, {0.0, 0.0, -g}, dx, pb);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double depth = 0.3 - x[i][2];  // below the top of the column (half a spacing above the top particle)
+    EXPECT_NEAR(eos[0].pressure(rho[i]), pb + rl * g * depth, 1e-6 * (pb + rl * g * depth)) << "z = " << x[i][2];
+  }
+}
