@@ -246,23 +246,41 @@ namespace {
 // volume and pressure, the wall pressures and ghost velocities, and the accelerations. The
 // solver's passes (half lists, per-thread accumulators, kept pairs, wall pass from the fluid
 // side) must reproduce them to round-off.
+template <int D>
 void check_against_brute_force(DensityMethod density, PressureTerm pressure, int threads) {
-  const double dx = 0.05;
+  // 2-D: 20 × 20 particles, periodic in x, a no-slip floor and a free-slip lid. 3-D: 10³
+  // particles, periodic in x and z.
+  const double dx = D == 2 ? 0.05 : 0.1;
   SimulationConfig c = two_phase_open_box(dx);
+  c.dim = D;
+  c.domain_min.assign(D, 0.0);
+  c.domain_max.assign(D, 1.0);
   c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
   c.boundary[1] = {BoundaryKind::NoSlip, BoundaryKind::FreeSlip};
-  c.gravity = {0.3, -1.0};
+  if (D == 3) c.boundary[2] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.gravity = D == 2 ? std::vector<double>{0.3, -1.0} : std::vector<double>{0.3, -1.0, 0.2};
   c.density = density;
   c.pressure_term = pressure;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
-  const auto fl = jittered_lattice(dx, 0.15, rng, [](int i, int j) { return (i * 7 + j * 3) % 5 == 0 ? 1 : 0; });
+  cases::FluidLattice<D> fl;
+  const int m = D == 2 ? 20 : 10;
+  for (int l = 0; l < (D == 2 ? 1 : m); ++l)
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        Vec<D> x{};
+        x[0] = (i + 0.5 + 0.15 * u(rng)) * dx;
+        x[1] = (j + 0.5 + 0.15 * u(rng)) * dx;
+        if constexpr (D == 3) x[2] = (l + 0.5 + 0.15 * u(rng)) * dx;
+        fl.x.push_back(x);
+        fl.phase.push_back((i * 7 + j * 3 + l) % 5 == 0 ? 1 : 0);
+      }
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
-  WcsphSolver<2, WendlandC2<2>> s(c, fl, cases::fill_walls<2>(c));
+  WcsphSolver<D, WendlandC2<D>> s(c, fl, cases::fill_walls<D>(c));
   auto& f = s.fluid();
   for (std::size_t i = 0; i < f.size(); ++i) {
-    f.v[i] = Vec<2>{{u(rng), u(rng)}};
+    for (int d = 0; d < D; ++d) f.v[i][d] = u(rng);
     if (density == DensityMethod::Continuity) f.rho[i] *= 1 + 0.01 * u(rng);
   }
   s.evaluate();
@@ -273,7 +291,7 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
   const auto& eos = s.eos();
   const Real support = k.support();
   const std::size_t n = f.size(), nw = w.size(), nph = c.phases.size();
-  auto sep = [&](const Vec<2>& a, const Vec<2>& b) { return s.box().min_image(Vec<2>(a - b)); };
+  auto sep = [&](const Vec<D>& a, const Vec<D>& b) { return s.box().min_image(Vec<D>(a - b)); };
   // Density, volume, pressure.
   std::vector<double> rho(n), vol(n), p(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -292,68 +310,67 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
     EXPECT_NEAR(f.vol[i], vol[i], 1e-12 * vol[i]);
   }
   // Walls: all phases and per phase.
-  const Vec<2> g{{c.gravity[0], c.gravity[1]}};
+  Vec<D> g{};
+  for (int d = 0; d < D; ++d) g[d] = c.gravity[d];
   std::vector<double> pw(nw), pw_phase(nw * nph);
-  std::vector<Vec<2>> ghost(nw);
+  std::vector<Vec<D>> ghost(nw);
   double p_scale = 0;
   for (std::size_t b = 0; b < nw; ++b) {
-    WallAdami2012<2>::Accumulator all;
-    std::vector<WallAdami2012<2>::Accumulator> by_phase(nph);
+    typename WallAdami2012<D>::Accumulator all;
+    std::vector<typename WallAdami2012<D>::Accumulator> by_phase(nph);
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec<2> r = sep(w.x[b], f.x[i]);
+      const Vec<D> r = sep(w.x[b], f.x[i]);
       if (norm(r) >= support) continue;
       const double wgt = k.value(norm(r));
       all.add(wgt, p[i], rho[i], r, f.v[i]);
       by_phase[f.phase[i]].add(wgt, p[i], rho[i], r, f.v[i]);
     }
-    pw[b] = WallAdami2012<2>::pressure(all, g, c.background_pressure);
-    for (std::size_t q = 0; q < nph; ++q) pw_phase[b * nph + q] = WallAdami2012<2>::pressure(by_phase[q], g, pw[b]);
-    ghost[b] = w.no_slip[b] ? WallAdami2012<2>::ghost_velocity(all, w.v_wall[b]) : w.v_wall[b];
+    pw[b] = WallAdami2012<D>::pressure(all, g, c.background_pressure);
+    for (std::size_t q = 0; q < nph; ++q) pw_phase[b * nph + q] = WallAdami2012<D>::pressure(by_phase[q], g, pw[b]);
+    ghost[b] = w.no_slip[b] ? WallAdami2012<D>::ghost_velocity(all, w.v_wall[b]) : w.v_wall[b];
     p_scale = std::max(p_scale, std::abs(pw[b]));
   }
   for (std::size_t b = 0; b < nw; ++b) {
     EXPECT_NEAR(w.p[b], pw[b], 1e-12 * p_scale) << "wall " << b;
-    EXPECT_NEAR(w.v_ghost[b][0], ghost[b][0], 1e-12);
-    EXPECT_NEAR(w.v_ghost[b][1], ghost[b][1], 1e-12);
+    for (int d = 0; d < D; ++d) EXPECT_NEAR(w.v_ghost[b][d], ghost[b][d], 1e-12);
   }
   // Accelerations.
   const double eta2 = 1e-4 * k.h * k.h;
   double a_scale = 0;
-  std::vector<Vec<2>> acc(n);
+  std::vector<Vec<D>> acc(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Vec<2> force{};
+    Vec<D> force{};
     for (std::size_t j = 0; j < n; ++j) {
-      const Vec<2> r = sep(f.x[i], f.x[j]);
+      const Vec<D> r = sep(f.x[i], f.x[j]);
       const double rr = norm(r);
       if (j == i || rr >= support) continue;
-      const Vec<2> grad = r * k.derivative_over_r(rr);
+      const Vec<D> grad = r * k.derivative_over_r(rr);
       force += pressure == PressureTerm::DensityWeighted
                    ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad)
                    : PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
       const double mu = ViscousHuAdams2006::pair_viscosity(c.phases[f.phase[i]].viscosity, c.phases[f.phase[j]].viscosity);
       force += ViscousHuAdams2006::pair_force(mu, vol[i], vol[j], rr * rr * k.derivative_over_r(rr), rr * rr, eta2,
-                                              Vec<2>(f.v[i] - f.v[j]));
+                                              Vec<D>(f.v[i] - f.v[j]));
     }
     for (std::size_t b = 0; b < nw; ++b) {
-      const Vec<2> r = sep(f.x[i], w.x[b]);
+      const Vec<D> r = sep(f.x[i], w.x[b]);
       const double rr = norm(r);
       if (rr >= support) continue;
-      const Vec<2> grad = r * k.derivative_over_r(rr);
+      const Vec<D> grad = r * k.derivative_over_r(rr);
       const double pb = pw_phase[b * nph + static_cast<std::size_t>(f.phase[i])];
       force += pressure == PressureTerm::DensityWeighted
                    ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], pb, eos[f.phase[i]].density(pb), w.vol[b], grad)
                    : PressureHuAdams2006::pair_force(p[i], vol[i], pb, w.vol[b], grad);
       if (w.no_slip[b])
         force += ViscousHuAdams2006::pair_force(c.phases[f.phase[i]].viscosity, vol[i], w.vol[b], rr * rr * k.derivative_over_r(rr),
-                                                rr * rr, eta2, Vec<2>(f.v[i] - ghost[b]));
+                                                rr * rr, eta2, Vec<D>(f.v[i] - ghost[b]));
     }
     acc[i] = force / f.mass[i] + g;
     a_scale = std::max(a_scale, norm(acc[i]));
   }
   ASSERT_GT(a_scale, 1);
   for (std::size_t i = 0; i < n; ++i) {
-    EXPECT_NEAR(f.a[i][0], acc[i][0], 1e-11 * a_scale) << "particle " << f.id[i];
-    EXPECT_NEAR(f.a[i][1], acc[i][1], 1e-11 * a_scale) << "particle " << f.id[i];
+    for (int d = 0; d < D; ++d) EXPECT_NEAR(f.a[i][d], acc[i][d], 1e-11 * a_scale) << "particle " << f.id[i];
   }
 }
 
@@ -361,14 +378,21 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
 
 TEST(WcsphSolver, PassesEqualBruteForceGathersSummation) {
   for (int threads : {1, 2, 3}) {
-    check_against_brute_force(DensityMethod::Summation, PressureTerm::HuAdams2006, threads);
-    check_against_brute_force(DensityMethod::Summation, PressureTerm::DensityWeighted, threads);
+    check_against_brute_force<2>(DensityMethod::Summation, PressureTerm::HuAdams2006, threads);
+    check_against_brute_force<2>(DensityMethod::Summation, PressureTerm::DensityWeighted, threads);
   }
 }
 
 TEST(WcsphSolver, PassesEqualBruteForceGathersContinuity) {
   for (int threads : {1, 2}) {
-    check_against_brute_force(DensityMethod::Continuity, PressureTerm::HuAdams2006, threads);
-    check_against_brute_force(DensityMethod::Continuity, PressureTerm::DensityWeighted, threads);
+    check_against_brute_force<2>(DensityMethod::Continuity, PressureTerm::HuAdams2006, threads);
+    check_against_brute_force<2>(DensityMethod::Continuity, PressureTerm::DensityWeighted, threads);
+  }
+}
+
+TEST(WcsphSolver, PassesEqualBruteForceGathers3D) {
+  for (int threads : {1, 2}) {
+    check_against_brute_force<3>(DensityMethod::Summation, PressureTerm::HuAdams2006, threads);
+    check_against_brute_force<3>(DensityMethod::Continuity, PressureTerm::DensityWeighted, threads);
   }
 }
