@@ -50,12 +50,27 @@ TEST(HydrostaticInitialState, GravityAlongMinusXUsesXAsHeight) {
   EXPECT_GT(rho[0], rho[1]);
 }
 
-TEST(HydrostaticInitialState, RejectsObliqueGravityAndGaps) {
+TEST(HydrostaticInitialState, RejectsObliqueGravityAndCoincidentParticles) {
   const std::vector<Vec<2>> x{{0.05, 0.05}, {0.05, 0.35}};
   const std::vector<std::int32_t> ph{0, 0};
   EXPECT_THROW(cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.5, -1.0}, 0.1, 50), Error);
   EXPECT_THROW(cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, 0.0}, 0.1, 50), Error);
-  EXPECT_THROW(cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -1.0}, 0.1, 50), Error);  // gap of 3 dx
+  const std::vector<Vec<2>> same{{0.05, 0.05}, {0.05, 0.05}};
+  EXPECT_THROW(cases::hydrostatic_densities<2>(same, ph, two_phases(), {0.0, -1.0}, 0.1, 50), Error);
+}
+
+TEST(HydrostaticInitialState, PartBelowAGapStartsAtTheTopPressure) {
+  // A column with an empty gap of two spacings: the particle below the gap carries no weight of
+  // the ones above it (it has a free surface of its own).
+  const double dx = 0.1, g = 1.0, pb = 50;
+  const std::vector<Vec<2>> x{{0.05, 0.65}, {0.05, 0.55}, {0.05, 0.25}};
+  const std::vector<std::int32_t> ph{0, 0, 0};
+  const auto eos = two_phases();
+  const auto rho = cases::hydrostatic_densities<2>(x, ph, eos, {0.0, -g}, dx, pb);
+  const double top = pb + 1000 * g * dx / 2;
+  EXPECT_NEAR(eos[0].pressure(rho[0]), top, 1e-6 * top);
+  EXPECT_NEAR(eos[0].pressure(rho[1]), top + 1000 * g * dx, 1e-6 * top);
+  EXPECT_NEAR(eos[0].pressure(rho[2]), top, 1e-6 * top);
 }
 
 TEST(HydrostaticInitialState, ThreeDColumnsAlongZ) {

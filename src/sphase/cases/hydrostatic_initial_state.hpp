@@ -23,7 +23,8 @@ namespace sphase::cases {
 
 /// Densities ρ_i of particles on a lattice of spacing dx (x, phase), gravity g along one axis
 /// (the other components zero), the pressure p_top at the top of every column (the lid or free
-/// surface, half a spacing above the top particle).
+/// surface, half a spacing above the top particle). Below an empty gap in a column the integral
+/// starts again from p_top (the part below has a free surface of its own).
 template <int D>
 std::vector<Real> hydrostatic_densities(const std::vector<Vec<D>>& x, const std::vector<std::int32_t>& phase,
                                         const std::vector<TaitEos>& eos, const std::vector<Real>& g, Real dx,
@@ -54,18 +55,18 @@ std::vector<Real> hydrostatic_densities(const std::vector<Vec<D>>& x, const std:
       const std::size_t i = idx[k];
       // Half a cell (or, for the top particle, the half cell up to the lid) of i's own phase,
       // after the lower half cell of the particle above.
-      if (k > 0) {
+      const Real gap = k > 0 ? up * (x[idx[k - 1]][axis] - x[i][axis]) : 0;
+      SPHASE_REQUIRE(k == 0 || gap > 0.5 * dx, "body_force.initial_pressure = \"hydrostatic\": two particles "
+                                                   << gap << " apart in a column (lattice spacing " << dx << ")");
+      if (k > 0 && gap < 1.5 * dx) {
         const std::size_t j = idx[k - 1];
-        const Real gap = up * (x[j][axis] - x[i][axis]);
-        SPHASE_REQUIRE(gap > 0.5 * dx && gap < 1.5 * dx,
-                       "body_force.initial_pressure = \"hydrostatic\" needs columns without gaps (a gap of "
-                           << gap << " below the particle at height " << x[j][axis] << ")");
         p += 0.5 * gap * g_abs * density(phase[j], p);
-        // Two fixed-point iterations for ρ(p) over the lower half cell.
+        // Fixed-point iterations for ρ(p) over the lower half cell.
         Real pl = p;
         for (int it = 0; it < 3; ++it) pl = p + 0.5 * gap * g_abs * density(phase[i], 0.5 * (p + pl));
         p = pl;
-      } else {
+      } else {  // top of a column, or of a part below an empty gap (a free surface of its own)
+        p = p_top;
         Real pl = p;
         for (int it = 0; it < 3; ++it) pl = p + 0.5 * dx * g_abs * density(phase[i], 0.5 * (p + pl));
         p = pl;

@@ -143,9 +143,16 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (auto bf = root.optional_table("body_force")) {
     c.gravity = bf->reals("gravity", n, std::vector<double>(n, 0.0));
     c.gravity_ramp_time = bf->real("ramp_time", 0.0, Range::non_negative());
-    c.hydrostatic_start = bf->choice("initial_pressure", {"uniform", "hydrostatic"}, "uniform") == "hydrostatic";
-    if (c.hydrostatic_start && c.gravity_ramp_time > 0)
+    const std::string start = bf->choice("initial_pressure", {"auto", "uniform", "hydrostatic"}, "auto");
+    if (start == "hydrostatic" && c.gravity_ramp_time > 0)
       bf->fail("initial_pressure", "initial_pressure = \"hydrostatic\" starts with the full gravity: set ramp_time = 0");
+    // auto: hydrostatic when the full gravity acts from t = 0 along one axis that has walls
+    // (a body force along a periodic axis drives a flow instead, as in Poiseuille flow).
+    int axes = 0, axis = -1;
+    for (std::size_t d = 0; d < n; ++d)
+      if (c.gravity[d] != 0) { ++axes; axis = static_cast<int>(d); }
+    const bool automatic = c.gravity_ramp_time == 0 && axes == 1 && c.boundary[axis][0] != BoundaryKind::Periodic;
+    c.hydrostatic_start = start == "hydrostatic" || (start == "auto" && automatic);
   } else {
     c.gravity.assign(n, 0.0);
   }
