@@ -1,14 +1,16 @@
-// sphase: command-line program. Subcommands: run, cases, validate, bench.
+// sphase: command-line program. Subcommands: run, check, cases, validate, bench.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
 #include "sphase/engine/dispatch.hpp"
 #include "sphase/engine/runner.hpp"
@@ -189,6 +191,40 @@ int bench_case(const std::string& name, std::vector<std::string> sets, long step
   return 0;
 }
 
+// Reads the case (every error a run would report), builds its particles, prints what the run
+// would be and estimates its wall time from a few timed steps. Writes nothing.
+int check_case(const std::string& name, const std::vector<std::string>& sets, long probe_steps) {
+  const auto file = io::resolve_case(name);
+  auto lc = io::load_case(file, sets);
+  const SimulationConfig& c = lc.config;
+  std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
+  dispatch(c, [&]<int D, class K>() {
+    WcsphSolver<D, K> s(c);
+    std::vector<std::size_t> count(c.phases.size(), 0);
+    for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];
+    std::printf("  %d-D, dx = %.6g, h = %.6g (%.3g dx), kernel %s, density %s, pressure term %s\n", D, c.dx, s.kernel().h,
+                c.h_over_dx, K::name, c.density == DensityMethod::Summation ? "summation" : "continuity",
+                c.pressure_term == PressureTerm::DensityWeighted ? "density_weighted" : "hu_adams2006");
+    for (std::size_t k = 0; k < c.phases.size(); ++k)
+      std::printf("  phase %-12s %9zu particles  rho0 = %-9.6g gamma = %-4.3g c = %-9.4g nu = %.4g\n",
+                  c.phases[k].name.c_str(), count[k], c.phases[k].density, c.phases[k].gamma, s.eos()[k].sound_speed(),
+                  c.phases[k].viscosity / c.phases[k].density);
+    std::printf("  walls %zu particles (%d layers); start %s\n", s.walls().size(), cases::wall_layer_count(c),
+                c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)");
+    std::printf("  dt0 = %.4g (%s limit), end time %.6g: about %.3g steps\n", s.dt(), step_limit_name(s.step_limit()),
+                c.t_end, c.t_end / s.dt());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < probe_steps; ++k) s.step();
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double per_step = el / static_cast<double>(std::max(probe_steps, 1L));
+    std::printf("  %ld probe steps: %.3g s per step on %d threads; the run would take about %.3g min "
+                "(the step size changes as the flow develops)\n",
+                probe_steps, per_step, omp_get_max_threads(), per_step * c.t_end / s.dt() / 60);
+    return 0;
+  });
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,6 +246,15 @@ int main(int argc, char** argv) {
   run->add_option("--output,-o", output, "output folder (default: output/<case name>)");
   run->add_flag("--quiet,-q", quiet, "no progress report");
   run->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+
+  std::string cname;
+  std::vector<std::string> csets;
+  long csteps = 10;
+  auto* check = app.add_subcommand("check", "read a case, build its particles, estimate the run time; writes nothing");
+  check->add_option("case", cname, "case file or built-in case name")->required();
+  check->add_option("--set", csets, "override a case key");
+  check->add_option("--steps", csteps, "timed probe steps for the estimate (default 10)")->check(CLI::NonNegativeNumber);
+  check->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
 
   app.add_subcommand("cases", "list the built-in cases");
 
@@ -242,6 +287,7 @@ int main(int argc, char** argv) {
       return run_restart(restart, sets, output, quiet);
     }
     if (run->parsed()) return run_case(case_name, sets, output, quiet);
+    if (check->parsed()) return check_case(cname, csets, csteps);
     if (app.got_subcommand("cases")) return list_cases();
     if (val->parsed()) {
       if (vlist || vname.empty()) return validation::list();
