@@ -26,26 +26,26 @@ foreach(case_file ${SPHASE_BUILTIN_CASES})
   add_test(NAME smoke_case_${case_name}
            COMMAND sphase run ${case_name} --quiet --set time.max_steps=3
                    --output ${CMAKE_BINARY_DIR}/smoke/${case_name})
-  set_tests_properties(smoke_case_${case_name} PROPERTIES LABELS unit TIMEOUT 300)
+  set_tests_properties(smoke_case_${case_name} PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
 
 # Command-line behaviour: a misspelt key is an error naming the file, line and key.
 add_test(NAME cli_misspelt_key_is_error
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.cmake)
-set_tests_properties(cli_misspelt_key_is_error PROPERTIES LABELS unit)
+set_tests_properties(cli_misspelt_key_is_error PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # Ctrl-C writes the current state and exits 130.
 add_test(NAME cli_interrupt_writes_state
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/interrupt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.cmake)
-set_tests_properties(cli_interrupt_writes_state PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(cli_interrupt_writes_state PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # An unstable run stops with a diagnostic and keeps its output.
 add_test(NAME cli_instability_is_reported
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/unstable
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_unstable.cmake)
-set_tests_properties(cli_instability_is_reported PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(cli_instability_is_reported PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # A run continued from its checkpoint writes the same files as the uninterrupted run.
 add_test(NAME cli_restart_is_bit_identical
