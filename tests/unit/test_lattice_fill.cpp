@@ -71,6 +71,13 @@ TEST(LatticeFill, BallAndUnion) {
 TEST(LatticeFill, WallLayersCoverTheSupportIncludingCorners) {
   SimulationConfig c = unit_square(0.1);  // support 2h = 0.4 → 4 layers
   EXPECT_EQ(cases::wall_layer_count(c), 4);
+  // h = √3 dx: 2h = 3.46 dx; a 4th layer, 3.5 dx out, is beyond the support of every fluid
+  // particle inside the domain.
+  SimulationConfig c3 = unit_square(0.1);
+  c3.h_over_dx = std::sqrt(3.0);
+  EXPECT_EQ(cases::wall_layer_count(c3), 3);
+  c3.h_over_dx = 1.5;  // 2h = 3 dx: layer 3 (2.5 dx out) is needed
+  EXPECT_EQ(cases::wall_layer_count(c3), 3);
   const auto w = cases::fill_walls<2>(c);
   // (10 + 8) × (20 + 8) lattice minus the 10 × 20 interior.
   EXPECT_EQ(w.x.size(), 18u * 28u - 200u);

@@ -104,8 +104,10 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
   return out;
 }
 
+// Layer k (k = 0, 1, ...) lies (k + ½) dx outside the wall surface, so it is within the support 2h
+// of a fluid particle inside the domain only if (k + ½) dx < 2h: ceil(2h/dx − ½) layers.
 int wall_layer_count(const SimulationConfig& cfg) {
-  return static_cast<int>(std::ceil(cfg.support() / cfg.dx - 1e-9));
+  return static_cast<int>(std::ceil(cfg.support() / cfg.dx - 0.5 - 1e-9));
 }
 
 template <int D>

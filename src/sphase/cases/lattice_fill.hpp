@@ -30,7 +30,8 @@ std::array<long, D> lattice_counts(const SimulationConfig& cfg);
 template <int D>
 FluidLattice<D> fill_fluid(const SimulationConfig& cfg);
 
-/// Number of wall layers: enough to cover the kernel support.
+/// Number of wall layers: enough to cover the kernel support of any fluid particle inside the
+/// domain, ceil(2h/dx − ½) (the first layer lies ½ dx outside the wall surface).
 int wall_layer_count(const SimulationConfig& cfg);
 
 /// Wall particles on the same lattice, outside each no-slip or free-slip side (corners included).
