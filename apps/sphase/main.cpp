@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
@@ -197,9 +198,9 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
   const auto file = io::resolve_case(name);
   auto lc = io::load_case(file, sets);
   const SimulationConfig& c = lc.config;
-  std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
   dispatch(c, [&]<int D, class K>() {
     WcsphSolver<D, K> s(c);
+    std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
     std::vector<std::size_t> count(c.phases.size(), 0);
     for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];
     std::printf("  %d-D, dx = %.6g, h = %.6g (%.3g dx), kernel %s, density %s, pressure term %s\n", D, c.dx, s.kernel().h,
@@ -300,6 +301,11 @@ int main(int argc, char** argv) {
     return 3;
   } catch (const Error& e) {
     std::fprintf(stderr, "sphase: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "sphase: error: out of memory: the case needs more memory than this machine gives the "
+                         "process; reduce particles.resolution (a run takes about 1 kB per fluid particle in 2-D "
+                         "and 1.5 kB in 3-D, wall particles and neighbour lists included)\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphase: error: %s\n", e.what());

@@ -39,4 +39,11 @@ foreach(needle "is valid" "phase water" "phase oil" "probe steps" "would take ab
     message(FATAL_ERROR "sphase check output lacks '${needle}' (${rc}):\n${out}\n${err}")
   endif()
 endforeach()
+# A lattice too large to index is refused before anything is allocated.
+execute_process(COMMAND ${SPHASE} check rayleigh_taylor --set particles.resolution=100000
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+string(FIND "${err}" "particles.resolution" pos)
+if(rc EQUAL 0 OR pos EQUAL -1)
+  message(FATAL_ERROR "a 2e10-particle lattice was not refused with the key named (${rc}):\n${err}")
+endif()
 message(STATUS "errors reported as expected")

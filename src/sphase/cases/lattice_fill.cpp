@@ -81,6 +81,11 @@ std::array<long, D> lattice_counts(const SimulationConfig& cfg) {
                    "domain length along axis " << d << " (" << cfg.domain_max[d] - cfg.domain_min[d]
                    << ") is not a whole number of particle spacings (dx = " << cfg.dx << ")");
   }
+  // Particle indices are 32-bit: refuse lattices with more points, before allocating anything.
+  double points = 1;
+  for (int d = 0; d < D; ++d) points *= static_cast<double>(n[d]);
+  SPHASE_REQUIRE(points < 4.0e9, "the domain holds " << points << " lattice points at dx = " << cfg.dx
+                                     << " (particles.resolution); sphase indexes at most 4e9 particles");
   return n;
 }
 
