@@ -1,7 +1,8 @@
 #pragma once
 // Drives a solver to its end time: output series (.vtp + .pvd), diagnostics.csv, checkpoints
-// (checkpoint.h5 every checkpoint_interval, on Ctrl-C and at the end; the one before is kept as
-// checkpoint_prev.h5), progress, Ctrl-C (writes the state, reports Interrupted) and
+// (checkpoint.h5 every checkpoint_interval of simulated time and every checkpoint_wall_interval
+// of wall-clock time, on Ctrl-C/SIGTERM and at the end; the one before is kept as
+// checkpoint_prev.h5), progress, Ctrl-C/SIGTERM (writes the state, reports Interrupted) and
 // instabilities (writes the last state, keeps the last good checkpoint, then rethrows with the
 // diagnostic). A run restored from a checkpoint continues the series of its output folder.
 #include <omp.h>

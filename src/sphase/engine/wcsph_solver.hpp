@@ -240,9 +240,7 @@ class WcsphSolver {
       const int nt = omp_get_num_threads();
       #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        Real sum = 0;
-        for (int t = 0; t < nt; ++t) sum += scalar_scratch_[static_cast<std::size_t>(t)][i];
-        fluid_.drho[i] = fluid_.rho[i] * sum;
+        fluid_.drho[i] = fluid_.rho[i] * thread_sum(scalar_scratch_, nt, i);
       }
     }
     continuity_pairs_ = pairs;
@@ -398,23 +396,15 @@ class WcsphSolver {
   void number_density_pass() {
     const std::size_t n = fluid_.size();
     const VecD* x = fluid_.x.data();
-    const VecD* xw = walls_.x.data();
     const Real r2max = support_ * support_;
     const Real w_self = NumberDensityHuAdams2006::pair(kernel_.value(0));
     const std::uint32_t* js = fluid_nbrs_.neighbors();
-    const std::uint32_t* ws = wall_nbrs_.neighbors();
     fluid_pair_f_.resize(fluid_nbrs_.entry_count());
     fluid_pair_j_.resize(fluid_nbrs_.entry_count());
     fluid_pair_n_.resize(n);
-    wall_pair_f_.resize(wall_nbrs_.entry_count());
-    wall_pair_w_.resize(wall_nbrs_.entry_count());
-    wall_pair_j_.resize(wall_nbrs_.entry_count());
-    wall_pair_n_.resize(n);
+    size_wall_pairs();
     Real* ff = fluid_pair_f_.data();
-    Real* fw = wall_pair_f_.data();
-    Real* ww = wall_pair_w_.data();
     std::uint32_t* fj = fluid_pair_j_.data();
-    std::uint32_t* fwj = wall_pair_j_.data();
     scalar_scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::uint64_t pairs = 0;
     #pragma omp parallel reduction(+ : pairs)
@@ -444,19 +434,7 @@ class WcsphSolver {
           c += r2 < r2max;
         }
         fluid_pair_n_[i] = static_cast<std::uint32_t>(c - fluid_nbrs_.begin(i));
-        std::size_t cw = wall_nbrs_.begin(i);
-        for (std::size_t k = cw, e = wall_nbrs_.end(i); k < e; ++k) {
-          const std::uint32_t w_idx = ws[k];
-          const Real r2 = norm2(box_.min_image(xi - xw[w_idx]));
-          Real w, f;
-          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
-          si += NumberDensityHuAdams2006::pair(w);
-          fwj[cw] = w_idx;
-          fw[cw] = f;
-          ww[cw] = w;
-          cw += r2 < r2max;
-        }
-        wall_pair_n_[i] = static_cast<std::uint32_t>(cw - wall_nbrs_.begin(i));
+        keep_wall_pairs(i, kern, [&](Real w) { si += NumberDensityHuAdams2006::pair(w); });
         np += 2 * fluid_pair_n_[i] + wall_pair_n_[i];
         sig[i] += si;
       }
@@ -464,8 +442,7 @@ class WcsphSolver {
       const int nt = omp_get_num_threads();
       #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        Real sigma = 0;
-        for (int t = 0; t < nt; ++t) sigma += scalar_scratch_[static_cast<std::size_t>(t)][i];
+        const Real sigma = thread_sum(scalar_scratch_, nt, i);
         fluid_.rho[i] = NumberDensityHuAdams2006::density(fluid_.mass[i], sigma);
         fluid_.vol[i] = NumberDensityHuAdams2006::volume(sigma);
         fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
@@ -479,14 +456,7 @@ class WcsphSolver {
   // and force passes.
   void state_from_density() {
     const std::size_t n = fluid_.size();
-    const VecD* x = fluid_.x.data();
-    const VecD* xw = walls_.x.data();
-    const Real r2max = support_ * support_;
-    const std::uint32_t* ws = wall_nbrs_.neighbors();
-    wall_pair_f_.resize(wall_nbrs_.entry_count());
-    wall_pair_w_.resize(wall_nbrs_.entry_count());
-    wall_pair_j_.resize(wall_nbrs_.entry_count());
-    wall_pair_n_.resize(n);
+    size_wall_pairs();
     #pragma omp parallel
     {
       const Kernel kern = kernel_;
@@ -494,28 +464,60 @@ class WcsphSolver {
       for (std::size_t i = 0; i < n; ++i) {
         fluid_.vol[i] = fluid_.mass[i] / fluid_.rho[i];
         fluid_.p[i] = eos_[fluid_.phase[i]].pressure(fluid_.rho[i]);
-        std::size_t cw = wall_nbrs_.begin(i);
-        for (std::size_t k = cw, e = wall_nbrs_.end(i); k < e; ++k) {
-          const Real r2 = norm2(box_.min_image(x[i] - xw[ws[k]]));
-          Real w, f;
-          kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
-          wall_pair_j_[cw] = ws[k];
-          wall_pair_w_[cw] = w;
-          wall_pair_f_[cw] = f;
-          cw += r2 < r2max;
-        }
-        wall_pair_n_[i] = static_cast<std::uint32_t>(cw - wall_nbrs_.begin(i));
+        keep_wall_pairs(i, kern, [](Real) {});
       }
     }
     pairs_ = continuity_pairs_;  // the density-rate pass of this step
+  }
+
+  void size_wall_pairs() {
+    wall_pair_f_.resize(wall_nbrs_.entry_count());
+    wall_pair_w_.resize(wall_nbrs_.entry_count());
+    wall_pair_j_.resize(wall_nbrs_.entry_count());
+    wall_pair_n_.resize(fluid_.size());
+  }
+
+  // Fluid particle i's wall neighbours within the support, compacted to the front of its list
+  // slots with W and (dW/dr)/r (for the wall and force passes); on_weight(W) sees every list
+  // entry in order (W = 0 beyond the support). Branch-free over the list.
+  template <class OnWeight>
+  void keep_wall_pairs(std::size_t i, const Kernel& kern, OnWeight&& on_weight) {
+    const VecD xi = fluid_.x[i];
+    const VecD* xw = walls_.x.data();
+    const std::uint32_t* ws = wall_nbrs_.neighbors();
+    const Real r2max = support_ * support_;
+    std::uint32_t* kept_j = wall_pair_j_.data();
+    Real* kept_w = wall_pair_w_.data();
+    Real* kept_f = wall_pair_f_.data();
+    std::size_t c = wall_nbrs_.begin(i);
+    for (std::size_t k = c, e = wall_nbrs_.end(i); k < e; ++k) {
+      const std::uint32_t w_idx = ws[k];
+      const Real r2 = norm2(box_.min_image(xi - xw[w_idx]));
+      Real w, f;
+      kern.value_and_derivative_over_r(std::sqrt(r2), w, f);
+      on_weight(w);
+      kept_j[c] = w_idx;
+      kept_w[c] = w;
+      kept_f[c] = f;
+      c += r2 < r2max;
+    }
+    wall_pair_n_[i] = static_cast<std::uint32_t>(c - wall_nbrs_.begin(i));
+  }
+
+  /// Σ_t scratch[t][i] over the first nt per-thread accumulators, in thread order.
+  template <class T>
+  static T thread_sum(const std::vector<std::vector<T>>& scratch, int nt, std::size_t i) {
+    T sum{};
+    for (int t = 0; t < nt; ++t) sum += scratch[static_cast<std::size_t>(t)][i];
+    return sum;
   }
 
   /// Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
   /// the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
   /// sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into the
   /// pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
-  // Computed from the fluid side over the fluid–wall pairs kept by the density (or state) pass,
-  // added into per-thread wall accumulators and merged in thread order.
+  /// Computed from the fluid side over the fluid–wall pairs kept by the density (or state)
+  /// pass, added into per-thread wall accumulators and merged in thread order.
   void wall_pass() {
     using Acc = typename WallAdami2012<D>::Accumulator;
     const std::size_t n = fluid_.size();
@@ -665,9 +667,7 @@ class WcsphSolver {
       const int nt = omp_get_num_threads();
       #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        VecD sum{};
-        for (int t = 0; t < nt; ++t) sum += vector_scratch_[static_cast<std::size_t>(t)][i];
-        fluid_.a[i] = sum / fluid_.mass[i] + body - damping * v[i];
+        fluid_.a[i] = thread_sum(vector_scratch_, nt, i) / fluid_.mass[i] + body - damping * v[i];
       }
     }
     pairs_ += pairs;
