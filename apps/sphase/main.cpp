@@ -68,7 +68,7 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
               file.string().c_str(), lc.config.dim, out.string().c_str(), omp_get_max_threads());
   io::install_interrupt_handler();
   const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
-    WcsphSolver<D, K> solver(lc.config);
+    WcsphSolver<D, K> solver(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
     std::printf("sphase: %zu fluid particles, %zu wall particles, dt0 = %.4g, sound speed max = %.4g\n",
                 solver.fluid().size(), solver.walls().size(), solver.dt(), solver.max_sound_speed());
     Runner<D, K> runner(solver, opt);
@@ -146,8 +146,9 @@ int run_restart(const std::filesystem::path& file, const std::vector<std::string
   if (out.empty()) out = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   io::install_interrupt_handler();
   const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
-    const auto ck = io::read_checkpoint<D>(file, K::name);
-    WcsphSolver<D, K> solver(lc.config);
+    const auto ck = io::read_checkpoint<D>(file, K::name, WcsphSolver<D, K>::fluid_fields(lc.config),
+                                           WcsphSolver<D, K>::wall_fields(lc.config));
+    WcsphSolver<D, K> solver(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
     try {
       solver.restore(ck.state);
     } catch (const Error& e) {
@@ -180,7 +181,7 @@ int bench_case(const std::string& name, std::vector<std::string> sets, long step
   lc.config.t_end = 1e30;
   lc.config.output_interval = 1e30;
   const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
-    WcsphSolver<D, K> solver(lc.config);
+    WcsphSolver<D, K> solver(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
     RunOptions opt{"", true, false, ""};
     Runner<D, K> runner(solver, opt);
     return runner.run();
@@ -199,7 +200,7 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
   auto lc = io::load_case(file, sets);
   const SimulationConfig& c = lc.config;
   dispatch(c, [&]<int D, class K>() {
-    WcsphSolver<D, K> s(c);
+    WcsphSolver<D, K> s(c, cases::fill_fluid<D>(c), cases::fill_walls<D>(c));
     std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
     std::vector<std::size_t> count(c.phases.size(), 0);
     for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/io_test_dir.hpp"
+#include "sphase/engine/solver.hpp"
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/kernels/kernels.hpp"
 
@@ -52,7 +53,7 @@ SimulationConfig two_phase_box(DensityMethod density) {
 // case gets the same ones).
 template <int D>
 std::unique_ptr<WcsphSolver<D, WendlandC2<D>>> moving_solver(const SimulationConfig& c) {
-  auto s = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c);
+  auto s = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c, cases::fill_fluid<D>(c), cases::fill_walls<D>(c));
   auto& f = s->fluid();
   for (std::size_t i = 0; i < f.size(); ++i) {
     std::mt19937 rng(static_cast<unsigned>(f.id[i]) + 1);
@@ -114,7 +115,7 @@ void expect_restart_is_bit_identical(DensityMethod density, int n_steps) {
   io::write_checkpoint<D>(dir / "checkpoint.h5", info, at_checkpoint);
   for (int k = first; k < n_steps; ++k) b->step();  // writing a checkpoint perturbs nothing
 
-  auto r = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c);
+  auto r = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c, cases::fill_fluid<D>(c), cases::fill_walls<D>(c));
   r->restore(io::read_checkpoint<D>(dir / "checkpoint.h5", WendlandC2<D>::name).state);
   EXPECT_EQ(r->time(), at_checkpoint.time);
   for (int k = first; k < n_steps; ++k) r->step();
@@ -135,7 +136,7 @@ void expect_restart_is_bit_identical(DensityMethod density, int n_steps) {
   // Control: the comparison sees a change of one velocity by 1e-12 of itself at the checkpoint.
   auto perturbed_state = at_checkpoint;
   perturbed_state.fluid.v[0][0] *= 1 + 1e-12;
-  auto p = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c);
+  auto p = std::make_unique<WcsphSolver<D, WendlandC2<D>>>(c, cases::fill_fluid<D>(c), cases::fill_walls<D>(c));
   p->restore(perturbed_state);
   for (int k = first; k < n_steps; ++k) p->step();
   EXPECT_FALSE(differing_fields(a->fluid(), p->fluid()).empty());
@@ -214,7 +215,7 @@ std::string error_of(F&& f) {
 TEST(Checkpoint, BadFilesAreErrorsNamingTheFile) {
   const ScratchDir dir;
   const SimulationConfig c = two_phase_box<2>(DensityMethod::Summation);
-  WcsphSolver<2, WendlandC2<2>> s(c);
+  WcsphSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
   io::CheckpointInfo info;
   info.kernel = "wendland_c2";
   const auto good = dir / "good.h5";
@@ -255,8 +256,8 @@ TEST(Checkpoint, BadFilesAreErrorsNamingTheFile) {
   expect_error(newer, error_of([&] { io::read_checkpoint_info(newer); }), "format version 2");
 
   v2.version = io::kCheckpointVersion;
-  std::erase_if(arrays, [](const io::detail::ArrayRef& a) { return a.group == "fluid" && a.name == "drho"; });
+  std::erase_if(arrays, [](const io::detail::ArrayRef& a) { return a.group == "fluid" && a.name == "rho"; });
   const auto lacking = dir / "lacking.h5";
   io::detail::write_checkpoint_file(lacking, {}, v2, io::detail::Scalars{0, 1, 1, 0, 1, "acoustic"}, arrays);
-  expect_error(lacking, error_of([&] { (void)io::read_checkpoint<2>(lacking, "wendland_c2"); }), "fluid/drho");
+  expect_error(lacking, error_of([&] { (void)io::read_checkpoint<2>(lacking, "wendland_c2", s.fluid().enabled()); }), "fluid/rho");
 }

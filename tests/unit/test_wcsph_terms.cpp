@@ -5,7 +5,7 @@
 #include <memory>
 #include <random>
 
-#include "sphase/engine/wcsph_solver.hpp"
+#include "sphase/engine/solver.hpp"
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/kernels/kernels.hpp"
 
@@ -198,7 +198,7 @@ TEST(WcsphSolver, UndisturbedLatticeHasReferenceDensity) {
   all.max = {1, 1};
   all.phase = 1;
   c.regions = {all};
-  WcsphSolver<2, WendlandC2<2>> s(c);
+  WcsphSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
   for (std::size_t i = 0; i < s.fluid().size(); ++i) {
     EXPECT_NEAR(s.fluid().rho[i], 1.2, 1e-12);
     // One pair contributes ~3e3 m/s² here (background pressure 500 Pa); the lattice sum cancels

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sphase/core/types.hpp"
-#include "sphase/engine/config.hpp"
+#include "sphase/core/simulation_config.hpp"
 
 namespace sphase::cases {
 

@@ -1,84 +1,231 @@
 #pragma once
 // Structure-of-arrays particle storage. Every field is declared once in a list below (name,
-// type, units, meaning); storage, reordering and output all come from that list.
+// type, units, meaning). The list generates, per field: a member column, a tag type
+// (`fluid_field::rho`, `wall_field::p`) that terms use to declare what they read, and the
+// metadata that output and checkpoints use. A set holds only the columns a run enables (the
+// union of what its scheme's terms declare, plus what the case asks to write): the others stay
+// empty and are never sized, sorted, checkpointed or written.
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
+#include "sphase/core/error.hpp"
 #include "sphase/core/types.hpp"
 
 namespace sphase {
 
 // X(name, type, units, meaning). `VecD` is Vec<D>.
-#define SPHASE_FLUID_FIELDS(X)                                                        \
-  X(x, VecD, "m", "position")                                                         \
-  X(v, VecD, "m/s", "velocity")                                                       \
-  X(a, VecD, "m/s^2", "acceleration (all forces)")                                    \
-  X(mass, Real, "kg", "particle mass (per unit depth in 2-D)")                        \
-  X(rho, Real, "kg/m^3", "density")                                                   \
-  X(drho, Real, "kg/(m^3 s)", "density rate (continuity form)")                       \
-  X(vol, Real, "m^3", "particle volume V = m/rho = 1/sum_b W_ab")                     \
-  X(p, Real, "Pa", "pressure")                                                        \
-  X(phase, std::int32_t, "-", "phase index into the case's phase list")               \
-  X(id, std::int64_t, "-", "particle identifier, stable across reordering")
+// X(name, type, units, output name (empty: not offered for output), meaning). `VecD` is Vec<D>.
+// x comes first and id last in each list.
+#define SPHASE_FLUID_FIELDS(X)                                                                   \
+  X(x, VecD, "m", "", "position")                                                                \
+  X(v, VecD, "m/s", "velocity", "velocity")                                                      \
+  X(a, VecD, "m/s^2", "acceleration", "acceleration (all forces)")                               \
+  X(mass, Real, "kg", "mass", "particle mass (per unit depth in 2-D)")                           \
+  X(rho, Real, "kg/m^3", "density", "density")                                                   \
+  X(drho, Real, "kg/(m^3 s)", "density_rate", "density rate (continuity form)")                  \
+  X(vol, Real, "m^3", "volume", "particle volume V = m/rho = 1/sum_b W_ab")                      \
+  X(p, Real, "Pa", "pressure", "pressure")                                                       \
+  X(phase, std::int32_t, "-", "phase", "phase index into the case's phase list")                 \
+  X(id, std::int64_t, "-", "id", "particle identifier, unique over the run and its restarts")
 
-#define SPHASE_WALL_FIELDS(X)                                                         \
-  X(x, VecD, "m", "position")                                                         \
-  X(v_wall, VecD, "m/s", "prescribed wall velocity")                                  \
-  X(v_ghost, VecD, "m/s", "velocity used in the viscous term (no-slip: 2 v_wall - extrapolated fluid velocity)") \
-  X(vol, Real, "m^3", "lattice volume")                                               \
-  X(p, Real, "Pa", "pressure extrapolated from the fluid (Adami et al. 2012)")       \
-  X(no_slip, std::int32_t, "-", "1: no-slip wall, 0: free-slip wall")                 \
-  X(id, std::int64_t, "-", "particle identifier")
+#define SPHASE_WALL_FIELDS(X)                                                                    \
+  X(x, VecD, "m", "", "position")                                                                \
+  X(v_wall, VecD, "m/s", "", "prescribed wall velocity")                                         \
+  X(vol, Real, "m^3", "", "lattice volume")                                                      \
+  X(p, Real, "Pa", "pressure", "pressure extrapolated from the fluid (Adami et al. 2012)")      \
+  X(v_ghost, VecD, "m/s", "ghost_velocity", "velocity used in the viscous term (no-slip: 2 v_wall - extrapolated fluid velocity)") \
+  X(no_slip, std::int32_t, "-", "no_slip", "1: no-slip wall, 0: free-slip wall")                 \
+  X(id, std::int64_t, "-", "", "particle identifier")
 
 /// Field metadata passed to visitors.
 struct FieldInfo {
   std::string_view name;
   std::string_view units;
+  std::string_view output;  // name in VTK output ("": not written)
   std::string_view meaning;
 };
 
-#define SPHASE_DECLARE_FIELD(name, type, units, meaning) std::vector<type> name;
-#define SPHASE_VISIT_FIELD(name, type, units, meaning) f(FieldInfo{#name, units, meaning}, name);
-#define SPHASE_VISIT_FIELD_CONST(name, type, units, meaning) f(FieldInfo{#name, units, meaning}, name);
+/// A set of fields of one particle kind, one bit per field in declaration order.
+using FieldMask = std::uint64_t;
+
+/// Compile-time list of field tags (a term's reads, a pass's writes).
+template <class... Tags>
+struct FieldList {
+  static constexpr FieldMask mask = (FieldMask{0} | ... | (FieldMask{1} << Tags::index));
+  template <class Tag>
+  static constexpr bool contains = ((Tag::index == Tags::index && std::is_same_v<typename Tag::set, typename Tags::set>) || ...);
+};
+
+#define SPHASE_FIELD_INDEX(name, type, units, output, meaning) name,
+#define SPHASE_FIELD_TAG(name, type_, units_, output_, meaning_)                              \
+  struct name {                                                                      \
+    using set = Set;                                                                 \
+    static constexpr std::size_t index = static_cast<std::size_t>(Index::name);      \
+    static constexpr FieldInfo info{#name, units_, output_, meaning_};                        \
+    template <int D> struct value { using VecD = Vec<D>; using type = type_; };      \
+    template <int D> using type = typename value<D>::type;                           \
+    template <class S> static auto& column(S& s) { return s.name; }                  \
+  };
+
+namespace fluid_field {
+struct Set {};
+enum class Index : std::size_t { SPHASE_FLUID_FIELDS(SPHASE_FIELD_INDEX) count };
+SPHASE_FLUID_FIELDS(SPHASE_FIELD_TAG)
+}  // namespace fluid_field
+
+namespace wall_field {
+struct Set {};
+enum class Index : std::size_t { SPHASE_WALL_FIELDS(SPHASE_FIELD_INDEX) count };
+SPHASE_WALL_FIELDS(SPHASE_FIELD_TAG)
+}  // namespace wall_field
+
+#undef SPHASE_FIELD_INDEX
+#undef SPHASE_FIELD_TAG
+
+#define SPHASE_DECLARE_FIELD(name, type, units, output, meaning) std::vector<type> name;
+#define SPHASE_VISIT_FIELD(name, type, units, output, meaning) f(FieldInfo{#name, units, output, meaning}, name);
 
 /// Fluid particles of all phases.
 template <int D>
 struct FluidParticles {
   using VecD = Vec<D>;
+  using Tags = fluid_field::Set;
+  static constexpr std::size_t field_count = static_cast<std::size_t>(fluid_field::Index::count);
   SPHASE_FLUID_FIELDS(SPHASE_DECLARE_FIELD)
-  template <class F> void for_each_field(F&& f) { SPHASE_FLUID_FIELDS(SPHASE_VISIT_FIELD) }
-  template <class F> void for_each_field(F&& f) const { SPHASE_FLUID_FIELDS(SPHASE_VISIT_FIELD_CONST) }
+  template <class F> void for_each_declared_field(F&& f) { SPHASE_FLUID_FIELDS(SPHASE_VISIT_FIELD) }
+  template <class F> void for_each_declared_field(F&& f) const { SPHASE_FLUID_FIELDS(SPHASE_VISIT_FIELD) }
 };
 
 /// Fixed wall particles.
 template <int D>
 struct WallParticles {
   using VecD = Vec<D>;
+  using Tags = wall_field::Set;
+  static constexpr std::size_t field_count = static_cast<std::size_t>(wall_field::Index::count);
   SPHASE_WALL_FIELDS(SPHASE_DECLARE_FIELD)
-  template <class F> void for_each_field(F&& f) { SPHASE_WALL_FIELDS(SPHASE_VISIT_FIELD) }
-  template <class F> void for_each_field(F&& f) const { SPHASE_WALL_FIELDS(SPHASE_VISIT_FIELD_CONST) }
+  template <class F> void for_each_declared_field(F&& f) { SPHASE_WALL_FIELDS(SPHASE_VISIT_FIELD) }
+  template <class F> void for_each_declared_field(F&& f) const { SPHASE_WALL_FIELDS(SPHASE_VISIT_FIELD) }
 };
 
 #undef SPHASE_DECLARE_FIELD
 #undef SPHASE_VISIT_FIELD
-#undef SPHASE_VISIT_FIELD_CONST
 
-/// A particle set: one of the field structs above with size management and in-place reordering.
+/// A particle set: one of the field structs above with its enabled columns, size management,
+/// in-place reordering, insertion and removal. Particles [0, owned()) are this set's own;
+/// [owned(), size()) are halo copies of particles owned elsewhere (periodic images or, later,
+/// another rank's), refreshed by whoever fills them and never integrated, sorted or written.
 template <class Fields>
 struct ParticleSet : Fields {
-  std::size_t size() const { return this->x.size(); }
-  void resize(std::size_t n) {
-    this->for_each_field([n](const FieldInfo&, auto& field) { field.resize(n); });
+  static constexpr FieldMask all_fields = (FieldMask{1} << Fields::field_count) - 1;
+
+  std::size_t size() const { return n_; }
+  std::size_t owned() const { return n_ - halo_; }
+  std::size_t halo() const { return halo_; }
+  FieldMask enabled() const { return enabled_; }
+  template <class Tag> bool is_enabled() const { return (enabled_ >> Tag::index) & 1; }
+
+  /// Enables the columns in `mask` (x and id always) and disables the rest; newly enabled
+  /// columns are sized and zero-filled, disabled ones freed.
+  void enable(FieldMask mask) {
+    mask |= (FieldMask{1} << 0);                          // x
+    mask |= (FieldMask{1} << (Fields::field_count - 1));  // id
+    enabled_ = mask;
+    for_each_declared([&](std::size_t k, const FieldInfo&, auto& col) {
+      if ((mask >> k) & 1) col.resize(n_);
+      else { col.clear(); col.shrink_to_fit(); }
+    });
   }
-  /// Reorders every field so that new index k holds old index order[k].
+
+  /// Visits every enabled column: f(FieldInfo, std::vector<T>&).
+  template <class F> void for_each_field(F&& f) {
+    for_each_declared([&](std::size_t k, const FieldInfo& info, auto& col) { if ((enabled_ >> k) & 1) f(info, col); });
+  }
+  template <class F> void for_each_field(F&& f) const {
+    for_each_declared([&](std::size_t k, const FieldInfo& info, const auto& col) { if ((enabled_ >> k) & 1) f(info, col); });
+  }
+
+  void resize(std::size_t n) {
+    n_ = n;
+    halo_ = 0;
+    for_each_field([n](const FieldInfo&, auto& field) { field.resize(n); });
+  }
+  /// Reorders every enabled field so that new index k holds old index order[k] (owned particles).
   void reorder(const std::vector<std::uint32_t>& order) {
-    this->for_each_field([&order](const FieldInfo&, auto& field) {
+    SPHASE_REQUIRE(halo_ == 0 && order.size() == n_, "internal: reorder of " << order.size() << " for " << n_ << " particles");
+    for_each_field([&order](const FieldInfo&, auto& field) {
       auto old = field;
       for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
     });
   }
+
+  /// Appends owned particles (before any halo): k copies of particle `from`, to be edited by
+  /// the caller, each with a new id. Returns the index of the first.
+  std::size_t insert_copies(std::size_t from, std::size_t k) {
+    SPHASE_REQUIRE(halo_ == 0, "internal: insert with halo particles present");
+    SPHASE_REQUIRE(from < n_, "internal: insert from particle " << from << " of " << n_);
+    const std::size_t first = n_;
+    for_each_field([&](const FieldInfo&, auto& field) {
+      const auto src = field[from];
+      field.insert(field.end(), k, src);
+    });
+    n_ += k;
+    for (std::size_t i = first; i < n_; ++i) this->id[i] = next_id_++;
+    return first;
+  }
+
+  /// Removes the owned particles whose `remove[i]` is non-zero, keeping the others in order.
+  void remove_marked(const std::vector<std::uint8_t>& remove) {
+    SPHASE_REQUIRE(halo_ == 0 && remove.size() == n_, "internal: remove mask of " << remove.size() << " for " << n_);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n_; ++i) kept += !remove[i];
+    for_each_field([&](const FieldInfo&, auto& field) {
+      std::size_t c = 0;
+      for (std::size_t i = 0; i < n_; ++i)
+        if (!remove[i]) field[c++] = field[i];
+      field.resize(kept);
+    });
+    n_ = kept;
+  }
+
+  /// The id the next inserted particle gets; part of a checkpoint, so that ids stay unique
+  /// across restarts.
+  std::int64_t next_id() const { return next_id_; }
+  void set_next_id(std::int64_t next) { next_id_ = next; }
+
+ private:
+  template <class F> void for_each_declared(F&& f) {
+    std::size_t k = 0;
+    this->for_each_declared_field([&](const FieldInfo& info, auto& col) { f(k++, info, col); });
+  }
+  template <class F> void for_each_declared(F&& f) const {
+    std::size_t k = 0;
+    this->for_each_declared_field([&](const FieldInfo& info, const auto& col) { f(k++, info, col); });
+  }
+
+  std::size_t n_ = 0, halo_ = 0;
+  FieldMask enabled_ = all_fields;
+  std::int64_t next_id_ = 0;
 };
+
+/// The fields written under the given output names; false if a name is not an output name.
+template <class Fields>
+bool output_mask(const std::vector<std::string>& names, FieldMask& mask) {
+  Fields probe;
+  for (const auto& name : names) {
+    bool found = false;
+    std::size_t k = 0;
+    probe.for_each_declared_field([&](const FieldInfo& f, const auto&) {
+      if (!f.output.empty() && f.output == name) { mask |= FieldMask{1} << k; found = true; }
+      ++k;
+    });
+    if (!found) return false;
+  }
+  return true;
+}
 
 template <int D> using FluidSet = ParticleSet<FluidParticles<D>>;
 template <int D> using WallSet = ParticleSet<WallParticles<D>>;

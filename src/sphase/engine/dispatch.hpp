@@ -1,7 +1,7 @@
 #pragma once
 // Resolves the run-time choices (dimension, kernel) once into a compiled instantiation:
 // calls f.template operator()<D, Kernel>().
-#include "sphase/engine/config.hpp"
+#include "sphase/core/simulation_config.hpp"
 #include "sphase/kernels/kernels.hpp"
 
 namespace sphase {

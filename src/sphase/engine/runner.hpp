@@ -16,7 +16,7 @@
 #include <string>
 
 #include "sphase/diagnostics/global_summary.hpp"
-#include "sphase/engine/wcsph_solver.hpp"
+#include "sphase/engine/solver.hpp"
 #include "sphase/io/atomic_file.hpp"
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/io/csv_log.hpp"

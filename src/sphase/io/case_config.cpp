@@ -139,6 +139,13 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.reference_phase = phase_index.at(eos.choice("reference_phase", names, c.phases[densest].name));
   c.background_pressure = eos.real("background_pressure", 0.0, Range::non_negative());
 
+  // Interfaces between phases.
+  if (auto itf = root.optional_table("interface")) {
+    c.interface_sharpness = itf->real("sharpness", 0.0, Range::non_negative());
+    if (c.interface_sharpness > 0 && c.phases.size() < 2)
+      itf->fail("sharpness", "the interface-sharpness force acts between phases: the case defines only one phase");
+  }
+
   // Body force.
   if (auto bf = root.optional_table("body_force")) {
     c.gravity = bf->reals("gravity", n, std::vector<double>(n, 0.0));

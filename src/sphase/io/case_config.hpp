@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sphase/engine/config.hpp"
+#include "sphase/core/simulation_config.hpp"
 #include "sphase/io/case_reader.hpp"
 
 namespace sphase::io {

@@ -172,6 +172,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
       w.attribute(root, "step_limit", sc.step_limit);
       w.attribute(root, "next_output_index", info.next_output_index);
       w.attribute(root, "threads", static_cast<long>(info.threads));
+      w.attribute(root, "next_fluid_id", static_cast<long>(sc.next_fluid_id));
       w.string_dataset(root, "parameters", info.parameters);
       for (const char* group : {"fluid", "walls"}) {
         Handle g(H5Gcreate2(root, group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -271,6 +272,10 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file) : file_(fi
       number_attr("threads", H5T_NATIVE_INT64, &v, H5T_INTEGER);
       info_.threads = static_cast<int>(v);
     }
+    if (H5Aexists(id_, "next_fluid_id") > 0) {
+      number_attr("next_fluid_id", H5T_NATIVE_INT64, &v, H5T_INTEGER);
+      scalars_.next_fluid_id = static_cast<std::int64_t>(v);
+    }
     if (H5Lexists(id_, "parameters", H5P_DEFAULT) <= 0) fail("dataset 'parameters' is missing");
     Handle d(H5Dopen2(id_, "parameters", H5P_DEFAULT), H5Dclose);
     if (!d.ok()) fail("cannot open dataset 'parameters'");
@@ -287,6 +292,12 @@ CheckpointReader::~CheckpointReader() {
 
 void CheckpointReader::fail(const std::string& message) const {
   throw Error("checkpoint '" + file_.string() + "' " + message);
+}
+
+bool CheckpointReader::has(const std::string& group, const std::string& name) const {
+  const QuietHdf5 quiet;
+  const std::string path = group + "/" + name;
+  return H5Lexists(id_, group.c_str(), H5P_DEFAULT) > 0 && H5Lexists(id_, path.c_str(), H5P_DEFAULT) > 0;
 }
 
 std::size_t CheckpointReader::rows(const std::string& group, const std::string& name) const {

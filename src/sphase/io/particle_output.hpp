@@ -1,6 +1,9 @@
 #pragma once
-// Maps the case's output field names onto particle arrays for the VTK writer.
+// Maps output field names onto particle columns for the VTK writer. The names come from the
+// field lists (core/particle_set.hpp): every field with an output name can be written.
+#include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sphase/core/error.hpp"
@@ -9,36 +12,58 @@
 
 namespace sphase::io {
 
-/// Output field names a case may list, with the particle field each one writes.
+namespace detail {
+template <class T>
+constexpr VtkType vtk_type_of() {
+  if constexpr (std::is_same_v<T, std::int32_t>) return VtkType::Int32;
+  else if constexpr (std::is_same_v<T, std::int64_t>) return VtkType::Int64;
+  else return VtkType::Float64;
+}
+template <class T>
+constexpr int vtk_components_of() {
+  if constexpr (std::is_arithmetic_v<T>) return 1;
+  else return static_cast<int>(sizeof(T) / sizeof(Real));  // Vec<D>
+}
+template <class Set>
+void add_vtk_array(const Set& set, const std::string& output_name, std::vector<VtkArray>& out) {
+  bool found = false;
+  set.for_each_field([&](const FieldInfo& f, const auto& col) {
+    if (f.output.empty() || f.output != output_name) return;
+    using T = typename std::decay_t<decltype(col)>::value_type;
+    out.push_back({output_name, vtk_components_of<T>(), vtk_type_of<T>(), col.data()});
+    found = true;
+  });
+  SPHASE_REQUIRE(found, "output field '" << output_name << "' is not held by this run");
+}
+}  // namespace detail
+
+/// Output field names a case may list (fluid fields with an output name, in declaration order).
 inline const std::vector<std::string>& fluid_output_field_names() {
-  static const std::vector<std::string> names{"velocity", "acceleration", "pressure", "density",
-                                              "volume", "mass", "phase", "id", "density_rate"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    FluidParticles<2>{}.for_each_declared_field([&](const FieldInfo& f, const auto&) {
+      if (!f.output.empty()) v.emplace_back(f.output);
+    });
+    return v;
+  }();
   return names;
 }
 
 template <int D>
 std::vector<VtkArray> fluid_vtk_arrays(const FluidSet<D>& f, const std::vector<std::string>& fields) {
   std::vector<VtkArray> out;
-  for (const auto& name : fields) {
-    if (name == "velocity") out.push_back({name, D, VtkType::Float64, f.v.data()});
-    else if (name == "acceleration") out.push_back({name, D, VtkType::Float64, f.a.data()});
-    else if (name == "pressure") out.push_back({name, 1, VtkType::Float64, f.p.data()});
-    else if (name == "density") out.push_back({name, 1, VtkType::Float64, f.rho.data()});
-    else if (name == "volume") out.push_back({name, 1, VtkType::Float64, f.vol.data()});
-    else if (name == "mass") out.push_back({name, 1, VtkType::Float64, f.mass.data()});
-    else if (name == "phase") out.push_back({name, 1, VtkType::Int32, f.phase.data()});
-    else if (name == "id") out.push_back({name, 1, VtkType::Int64, f.id.data()});
-    else if (name == "density_rate") out.push_back({name, 1, VtkType::Float64, f.drho.data()});
-    else SPHASE_REQUIRE(false, "unknown output field '" << name << "'");
-  }
+  for (const auto& name : fields) detail::add_vtk_array(f, name, out);
   return out;
 }
 
+/// Every enabled wall field with an output name, in declaration order.
 template <int D>
 std::vector<VtkArray> wall_vtk_arrays(const WallSet<D>& w) {
-  return {{"pressure", 1, VtkType::Float64, w.p.data()},
-          {"ghost_velocity", D, VtkType::Float64, w.v_ghost.data()},
-          {"no_slip", 1, VtkType::Int32, w.no_slip.data()}};
+  std::vector<VtkArray> out;
+  w.for_each_field([&](const FieldInfo& f, const auto&) {
+    if (!f.output.empty()) detail::add_vtk_array(w, std::string(f.output), out);
+  });
+  return out;
 }
 
 }  // namespace sphase::io

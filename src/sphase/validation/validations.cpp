@@ -118,7 +118,7 @@ double total_mass_by_id(const FluidSet<D>& f) {
 template <int D, class K>
 std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_phase) {
   const SimulationConfig& cfg = lc.config;
-  WcsphSolver<D, K> s(cfg);
+  WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
   const std::size_t n = s.fluid().size();
   std::vector<double> max_speed_series;
   run_solver(s, ctx, lc, [&](const WcsphSolver<D, K>& sv) {
@@ -210,7 +210,7 @@ std::vector<Check> poiseuille(Context& ctx, const io::LoadedCase& lc) {
   const double umax = g * L * L / (8 * nu);
   const double tau = L * L / (pi * pi * nu);           // slowest decay time of the transient
   const double t_early = 0.25 * tau;
-  WcsphSolver<D, K> s(cfg);
+  WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
   const int nb = static_cast<int>(std::lround(L / cfg.dx));
   std::vector<std::vector<double>> prof;
   double err_early = -1, t_early_seen = 0;
@@ -267,7 +267,7 @@ std::vector<Check> rayleigh_taylor(Context& ctx, const io::LoadedCase& lc) {
     throw Error("the Rayleigh-Taylor validation is 2-D");
   } else {
     const SimulationConfig& cfg = lc.config;
-    WcsphSolver<2, K> s(cfg);
+    WcsphSolver<2, K> s(cfg, cases::fill_fluid<2>(cfg), cases::fill_walls<2>(cfg));
     const double mass0 = total_mass_by_id(s.fluid());
     const int heavy = 1;
     std::map<int, std::pair<double, double>> dist;  // t -> (mean, max) in dx
@@ -361,7 +361,7 @@ std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
     const double nu = cfg.phases[0].viscosity / cfg.phases[0].density;
     const double k = 2 * pi / (cfg.domain_max[0] - cfg.domain_min[0]);
     const double sigma_theory = std::sqrt(At * g * k + nu * nu * k * k * k * k) - nu * k * k;
-    WcsphSolver<2, K> s(cfg);
+    WcsphSolver<2, K> s(cfg, cases::fill_fluid<2>(cfg), cases::fill_walls<2>(cfg));
     std::vector<std::vector<double>> series;
     RunOptions opt{ctx.output, false, true, lc.resolved_toml};
     Runner<2, K> runner(s, opt);
@@ -405,7 +405,7 @@ std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
 // 4. 3-D smoke: a few steps run, stay finite and conserve mass.
 template <int D, class K>
 std::vector<Check> smoke(Context& ctx, const io::LoadedCase& lc) {
-  WcsphSolver<D, K> s(lc.config);
+  WcsphSolver<D, K> s(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
   const double m0 = total_mass_by_id(s.fluid());
   const RunResult r = run_solver(s, ctx, lc);
   const double m1 = total_mass_by_id(s.fluid());

@@ -5,7 +5,9 @@
 //   v̂_w = Σ_f v_f W_wf / Σ_f W_wf,   no-slip ghost velocity u_w = 2 v_wall − v̂_w.
 // The wall enters the pressure and viscous terms with its lattice volume V_w. Free-slip walls
 // exert no viscous stress. Units: p [Pa], ρ [kg/m³], r [m], g, a_w [m/s²], v [m/s].
-#include "sphase/core/types.hpp"
+#include <cstddef>
+
+#include "sphase/core/pair_term.hpp"
 
 namespace sphase {
 
@@ -41,6 +43,28 @@ struct WallAdami2012 {
     if (acc.sum_w <= 0) return v_wall;
     return 2.0 * v_wall - acc.sum_vw / acc.sum_w;
   }
+
+  /// Pair-loop term (a scatter from the fluid side, engine/pair_loop.hpp WallScatterPass):
+  /// each fluid particle adds its weight to the wall particle's sums over all phases (slot 0)
+  /// and, in multiphase cases, over its own phase (slot 1 + phase).
+  struct Term {
+    using Accumulator = WallAdami2012::Accumulator;
+    using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::v, fluid_field::phase>;
+    static constexpr std::size_t max_slots = 9;  // all phases + at most 8 phases
+    bool per_phase;
+
+    struct Particle { Real p, rho; Vec<D> v; std::size_t slot; };
+    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i), f.template get<fluid_field::v>(i),
+              1 + static_cast<std::size_t>(f.template get<fluid_field::phase>(i))};
+    }
+    /// g is the pair geometry from the fluid side (r = r_f − r_w): r_wf = −r.
+    void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
+      const Vec<D> r_wf = -g.r;
+      wall_slots[0].add(g.w, a.p, a.rho, r_wf, a.v);
+      if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho, r_wf, a.v);
+    }
+  };
 };
 
 }  // namespace sphase

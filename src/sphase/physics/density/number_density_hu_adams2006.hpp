@@ -3,7 +3,7 @@
 //   σ_a = Σ_b W_ab (self term included),  ρ_a = m_a σ_a,  V_a = 1/σ_a.
 // Neighbours of either phase and wall particles (on the fluid lattice) count alike, so a phase's
 // density does not feel the other phase's mass. Units: W [1/m^D], m [kg], ρ [kg/m³].
-#include "sphase/core/types.hpp"
+#include "sphase/core/pair_term.hpp"
 
 namespace sphase {
 
@@ -12,6 +12,25 @@ struct NumberDensityHuAdams2006 {
   static Real pair(Real w_ab) { return w_ab; }
   static Real density(Real mass, Real number_density) { return mass * number_density; }
   static Real volume(Real number_density) { return 1 / number_density; }
+
+  /// Pair-loop term: σ over fluid pairs (each adds W to both), wall pairs and the self term.
+  template <int D>
+  struct Term {
+    using reads = FieldList<>;
+    using sums = SumList<sum::number_density>;
+    Real w_self;  // W(0) [1/m^D]
+
+    struct Particle {};
+    Particle particle(const FluidView<D, reads>&, std::size_t) const { return {}; }
+    Sums<D, sums> self(const Particle&) const { return {std::make_tuple(NumberDensityHuAdams2006::pair(w_self))}; }
+    PairSums<D, sums> pair(const Particle&, const Particle&, const PairGeometry<D>& g) const {
+      const Real w = NumberDensityHuAdams2006::pair(g.w);
+      return {{std::make_tuple(w)}, {std::make_tuple(w)}};
+    }
+    Sums<D, sums> wall_pair(const Particle&, const WallView<D, FieldList<>>&, std::size_t, const PairGeometry<D>& g) const {
+      return {std::make_tuple(NumberDensityHuAdams2006::pair(g.w))};
+    }
+  };
 };
 
 }  // namespace sphase

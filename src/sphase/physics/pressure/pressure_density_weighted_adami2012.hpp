@@ -7,7 +7,8 @@
 // (with eq. 15 it does, and is accelerated by ~ρ_liquid/ρ_gas · g). Within one phase it reduces
 // to ½(p_a + p_b)(V_a² + V_b²). Antisymmetric: momentum is conserved to round-off.
 // Units: p [Pa], ρ [kg/m³], V [m^D], ∇W [1/m^(D+1)] → m_a a_a [N].
-#include "sphase/core/types.hpp"
+#include "sphase/core/pair_term.hpp"
+#include "sphase/physics/eos/tait.hpp"
 
 namespace sphase {
 
@@ -21,6 +22,32 @@ struct PressureDensityWeightedAdami2012 {
                            const Vec<D>& grad_w) {
     return -((vol_a * vol_a + vol_b * vol_b) * interparticle_pressure(p_a, rho_a, p_b, rho_b)) * grad_w;
   }
+
+  /// Pair-loop term: fluid pairs, and wall pairs with the wall pressure each phase sees and the
+  /// wall density for the pair from that pressure through a's EOS (Adami et al. 2012).
+  template <int D>
+  struct Term {
+    using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::vol, fluid_field::phase>;
+    using wall_reads = FieldList<wall_field::vol>;
+    using sums = SumList<sum::force>;
+    const Real* wall_pressure;  // [wall * phases + phase] [Pa]
+    std::size_t phases;
+    const TaitEos* eos;         // per phase
+
+    struct Particle { Real p, rho, vol; std::int32_t phase; };
+    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i), f.template get<fluid_field::vol>(i),
+              f.template get<fluid_field::phase>(i)};
+    }
+    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Vec<D> f = pair_force(a.p, a.rho, a.vol, b.p, b.rho, b.vol, g.grad());
+      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+    }
+    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+      const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
+      return {std::make_tuple(pair_force(a.p, a.rho, a.vol, p_w, eos[a.phase].density(p_w), w.template get<wall_field::vol>(k), g.grad()))};
+    }
+  };
 };
 
 }  // namespace sphase

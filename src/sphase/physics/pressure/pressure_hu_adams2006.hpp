@@ -3,7 +3,7 @@
 //   a_a = −(1/m_a) Σ_b (p_a V_a² + p_b V_b²) ∇_a W_ab.
 // Antisymmetric in a,b (m_a a_a = −m_b a_b), so total momentum is conserved to round-off.
 // Units: p [Pa], V [m^D], m [kg], ∇W [1/m^(D+1)] → a [m/s²].
-#include "sphase/core/types.hpp"
+#include "sphase/core/pair_term.hpp"
 
 namespace sphase {
 
@@ -13,6 +13,30 @@ struct PressureHuAdams2006 {
   static Vec<D> pair_force(Real p_a, Real vol_a, Real p_b, Real vol_b, const Vec<D>& grad_w) {
     return -(p_a * vol_a * vol_a + p_b * vol_b * vol_b) * grad_w;
   }
+
+  /// Pair-loop term: fluid pairs, and wall pairs with the wall pressure each phase sees
+  /// (boundary/wall_adami2012.hpp) and the wall's lattice volume.
+  template <int D>
+  struct Term {
+    using reads = FieldList<fluid_field::p, fluid_field::vol, fluid_field::phase>;
+    using wall_reads = FieldList<wall_field::vol>;
+    using sums = SumList<sum::force>;
+    const Real* wall_pressure;  // [wall * phases + phase] [Pa]
+    std::size_t phases;
+
+    struct Particle { Real p, vol; std::int32_t phase; };
+    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      return {f.template get<fluid_field::p>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::phase>(i)};
+    }
+    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Vec<D> f = pair_force(a.p, a.vol, b.p, b.vol, g.grad());
+      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+    }
+    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+      const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
+      return {std::make_tuple(pair_force(a.p, a.vol, p_w, w.template get<wall_field::vol>(k), g.grad()))};
+    }
+  };
 };
 
 }  // namespace sphase

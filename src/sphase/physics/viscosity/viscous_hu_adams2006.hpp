@@ -3,7 +3,7 @@
 //   a_a = (1/m_a) Σ_b [2 μ_a μ_b/(μ_a + μ_b)] (V_a² + V_b²) (r_ab·∇_a W_ab)/(r_ab² + η²) u_ab,
 // η = 0.01 h. r_ab·∇_a W_ab = r dW/dr < 0, so the force opposes the relative velocity.
 // Units: μ [Pa s], V [m^D], r [m], u [m/s], m [kg] → a [m/s²].
-#include "sphase/core/types.hpp"
+#include "sphase/core/pair_term.hpp"
 
 namespace sphase {
 
@@ -19,6 +19,35 @@ struct ViscousHuAdams2006 {
                            const Vec<D>& u_ab) {
     return (mu_ab * (vol_a * vol_a + vol_b * vol_b) * r_dot_gradw / (r2 + eta2)) * u_ab;
   }
+
+  /// Pair-loop term: fluid pairs with the harmonic-mean viscosity of the phase pair; no-slip
+  /// wall pairs with the phase's viscosity and the wall's ghost velocity (free-slip walls: none).
+  template <int D>
+  struct Term {
+    using reads = FieldList<fluid_field::v, fluid_field::vol, fluid_field::phase>;
+    using wall_reads = FieldList<wall_field::v_ghost, wall_field::vol, wall_field::no_slip>;
+    using sums = SumList<sum::force>;
+    const Real* pair_mu;   // [phase_a * phases + phase_b] [Pa s]
+    const Real* mu;        // per phase [Pa s]
+    std::size_t phases;
+    Real eta2;             // (0.01 h)² [m²]
+
+    struct Particle { Vec<D> v; Real vol; const Real* mu_row; std::int32_t phase; };
+    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      const std::int32_t ph = f.template get<fluid_field::phase>(i);
+      return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i),
+              pair_mu + static_cast<std::size_t>(ph) * phases, ph};
+    }
+    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Vec<D> f = pair_force(a.mu_row[b.phase], a.vol, b.vol, g.r2 * g.f, g.r2, eta2, Vec<D>(a.v - b.v));
+      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+    }
+    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+      if (!w.template get<wall_field::no_slip>(k)) return {};
+      return {std::make_tuple(pair_force(mu[a.phase], a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
+                                         Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))))};
+    }
+  };
 };
 
 }  // namespace sphase

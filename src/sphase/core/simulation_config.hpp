@@ -51,6 +51,7 @@ struct SimulationConfig {
   int reference_phase = 0;       // phase whose sound speed is given
   Real sound_speed = 0;          // sound speed of the reference phase [m/s] (sets p0)
   Real background_pressure = 0;  // [Pa]
+  Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]

@@ -1,0 +1,97 @@
+#pragma once
+// The particles of a run with their neighbour search: fluid and wall sets, the box, the cell
+// lists, the Verlet lists and the pairs kept by the last listing pass, and the clock. Schemes
+// advance it; the solver owns it.
+#include <omp.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "sphase/core/simulation_config.hpp"
+#include "sphase/engine/pair_loop.hpp"
+#include "sphase/engine/solver_state.hpp"
+#include "sphase/neighbors/cell_list.hpp"
+#include "sphase/neighbors/neighbor_list.hpp"
+
+namespace sphase {
+
+template <int D, class Kernel>
+struct ParticleSystem {
+  using VecD = Vec<D>;
+
+  SimulationConfig cfg;
+  Kernel kernel;
+  Real support;
+  Box<D> box{};
+  FluidSet<D> fluid;
+  WallSet<D> walls;
+  CellList<D> fluid_cells, wall_cells;
+  NeighborList<D> fluid_nbrs, wall_nbrs;  // fluid→fluid (half) and fluid→wall within list_radius
+  KeptPairs kept;
+  std::vector<VecD> x_at_build;           // positions when the lists were built
+  bool lists_built = false;
+  long list_builds = 0;
+  Real skin = 0, list_radius = 0;
+
+  Real time = 0, dt = 0, dt_initial = 0;
+  long steps = 0;
+  StepLimit limit = StepLimit::Acoustic;
+  std::uint64_t pairs = 0;  // pair interactions of the last step (all passes)
+
+  explicit ParticleSystem(const SimulationConfig& c) : cfg(c), kernel(c.h_over_dx * c.dx), support(c.support()) {}
+
+  PairLoopContext<D, Kernel> pair_context() {
+    return {&fluid, &walls, &fluid_nbrs, &wall_nbrs, &kept, box, kernel, support};
+  }
+
+  void wrap_periodic(VecD& x) const {
+    for (int d = 0; d < D; ++d) {
+      if (!box.periodic[d]) continue;
+      const Real L = box.length(d);
+      if (x[d] < box.lo[d]) x[d] += L;
+      else if (x[d] >= box.hi[d]) x[d] -= L;
+    }
+  }
+
+  /// Squared distance particle i has moved since the last list build.
+  Real moved2(std::size_t i) const { return norm2(box.min_image(fluid.x[i] - x_at_build[i])); }
+
+  /// Whether a particle that moved sqrt(max_moved2) since the last build may have a pair
+  /// within the support missing from the lists (moved more than half the skin).
+  bool lists_stale(Real max_moved2) const { return !lists_built || 4 * max_moved2 > skin * skin; }
+
+  // Verlet lists: neighbours within the support plus a skin, rebuilt (with the sort by cell)
+  // only when some particle has moved more than half the skin since the last build, so that
+  // no pair within the support can be missing. The cell size is the support plus the skin,
+  // which keeps the cell list valid for support-radius queries (walls, diagnostics) meanwhile.
+  void rebuild_lists() {
+    const auto& order = fluid_cells.build(fluid.x);
+    bool identity = true;
+    for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+    if (!identity) {
+      fluid.reorder(order);
+      fluid_cells.build(fluid.x);
+    }
+    const auto none = [](std::size_t) {};
+    const auto none4 = [](std::size_t, std::uint32_t, const VecD&, Real) {};
+    fluid_nbrs.build(fluid.x, fluid_cells, fluid.x, list_radius, box, none, none4, none);
+    wall_nbrs.build(fluid.x, wall_cells, walls.x, list_radius, box, none, none4, none);
+    x_at_build = fluid.x;
+    lists_built = true;
+    ++list_builds;
+  }
+
+  /// Rebuilds the lists if they may miss a pair (one parallel scan of the displacements).
+  void update_lists() {
+    if (lists_built) {
+      Real max_d2 = 0;
+      const std::size_t n = fluid.size();
+      #pragma omp parallel for schedule(static) reduction(max : max_d2)
+      for (std::size_t i = 0; i < n; ++i) max_d2 = std::max(max_d2, moved2(i));
+      if (!lists_stale(max_d2)) return;
+    }
+    rebuild_lists();
+  }
+};
+
+}  // namespace sphase

@@ -1,0 +1,344 @@
+#pragma once
+// Weakly compressible multiphase SPH of Hu & Adams (2006) as used by Szewc & Pozorski, as a
+// list of passes and its integrator:
+//   density   number density σ (eq. 14) → ρ, V, p (Tait per phase, eq. 31); keeps the pairs
+//             [continuity form: V = m/ρ, p; the rate pass (eq. 11) runs inside the step]
+//   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
+//   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
+//             over the kept pairs → a = F/m + g (− settling damping)
+// Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
+// order), adaptive step from the acoustic CFL, viscous and body-force limits. Run-time choices
+// (density form, pressure form, sharpness on/off) select a compiled pass once per evaluation;
+// the loops never branch on them.
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <tuple>
+#include <vector>
+
+#include "sphase/engine/pair_loop.hpp"
+#include "sphase/engine/particle_system.hpp"
+#include "sphase/physics/body_force/gravity.hpp"
+#include "sphase/physics/boundary/wall_adami2012.hpp"
+#include "sphase/physics/density/continuity_colagrossi2003.hpp"
+#include "sphase/physics/density/number_density_hu_adams2006.hpp"
+#include "sphase/physics/eos/tait.hpp"
+#include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
+#include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
+#include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
+
+namespace sphase {
+
+/// What the end of a step found: the largest speed² and acceleration² (for the next time
+/// step) and the first particle that failed the stability checks (size() if none).
+struct StepScan {
+  Real vmax2 = 0, amax2 = 0;
+  std::size_t first_bad = std::numeric_limits<std::size_t>::max();
+};
+
+template <int D, class Kernel>
+class WcsphHuAdams2006 {
+ public:
+  using VecD = Vec<D>;
+  using System = ParticleSystem<D, Kernel>;
+
+  // Terms, by pass.
+  using NumberDensity = NumberDensityHuAdams2006::Term<D>;
+  using Continuity = ContinuityColagrossi2003::Term<D>;
+  using WallExtrapolation = typename WallAdami2012<D>::Term;
+  using Pressure = PressureHuAdams2006::Term<D>;
+  using PressureWeighted = PressureDensityWeightedAdami2012::Term<D>;
+  using Viscous = ViscousHuAdams2006::Term<D>;
+  using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
+
+  // Passes.
+  using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
+  using StatePass = PairPass<D, Pairs::None, Pairs::ListKeep>;  // continuity: keeps the wall pairs
+  using RatePass = PairPass<D, Pairs::List, Pairs::List, Continuity>;
+  using WallPass = WallScatterPass<D, WallExtrapolation>;
+  template <Pairs FluidSrc, class... Terms> using ForcePass = PairPass<D, FluidSrc, Pairs::Kept, Terms...>;
+
+  /// Fluid fields the scheme uses: its terms' declarations and the integrator's own (x, v, a,
+  /// mass, id; drho with the continuity form).
+  static FieldMask fluid_fields(const SimulationConfig& cfg) {
+    FieldMask m = FieldList<fluid_field::x, fluid_field::v, fluid_field::a, fluid_field::mass, fluid_field::rho,
+                            fluid_field::vol, fluid_field::p, fluid_field::phase, fluid_field::id>::mask;
+    m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | Viscous::reads::mask;
+    m |= cfg.pressure_term == PressureTerm::DensityWeighted ? PressureWeighted::reads::mask : Pressure::reads::mask;
+    if (cfg.interface_sharpness > 0) m |= Sharpness::reads::mask;
+    if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
+    return m;
+  }
+  static FieldMask wall_fields(const SimulationConfig&) { return WallSet<D>::all_fields; }
+
+  /// Fields read by each pass of a step (density, walls, forces) that an earlier stage of the
+  /// step wrote (the integrator: x, v [, ρ]; the density pass: ρ, V, p; the wall pass: the wall
+  /// pressure and ghost velocity), plus the positions: what halo copies of neighbouring
+  /// particles must carry before that pass. Derived from the terms' declarations.
+  struct HaloFields { FieldMask fluid = 0, walls = 0; };
+  static std::vector<HaloFields> halo_fields(const SimulationConfig& cfg) {
+    using namespace fluid_field;
+    const bool continuity = cfg.density == DensityMethod::Continuity;
+    FieldMask changed = FieldList<x, v>::mask | (continuity ? FieldList<rho, drho>::mask : 0);
+    FieldMask changed_walls = 0;
+    std::vector<HaloFields> out;
+    auto pass = [&](FieldMask reads, FieldMask wall_reads, FieldMask writes, FieldMask wall_writes) {
+      out.push_back({FieldList<x>::mask | (reads & changed), wall_reads & changed_walls});
+      changed |= writes;
+      changed_walls |= wall_writes;
+    };
+    pass(continuity ? FieldMask{0} : NumberDensity::reads::mask, 0,
+         continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask, 0);
+    pass(WallExtrapolation::reads::mask, 0, 0, FieldList<wall_field::p, wall_field::v_ghost>::mask);
+    const bool weighted = cfg.pressure_term == PressureTerm::DensityWeighted;
+    FieldMask force_reads = Viscous::reads::mask | (weighted ? PressureWeighted::reads::mask : Pressure::reads::mask);
+    if (cfg.interface_sharpness > 0) force_reads |= Sharpness::reads::mask;
+    const FieldMask force_wall_reads = Viscous::wall_reads::mask | Pressure::wall_reads::mask;
+    pass(force_reads, force_wall_reads, FieldList<a>::mask, 0);
+    return out;
+  }
+
+  WcsphHuAdams2006(const SimulationConfig& cfg, const Kernel& kernel) : eta2_(1e-4 * kernel.h * kernel.h) {
+    SPHASE_REQUIRE(!cfg.phases.empty(), "no phases defined");
+    SPHASE_REQUIRE(cfg.phases.size() <= kMaxPhases, "at most " << kMaxPhases << " phases are supported");
+    const PhaseConfig& ref = cfg.phases[cfg.reference_phase];
+    const Real p0 = ref.density * cfg.sound_speed * cfg.sound_speed / ref.gamma;
+    for (const auto& ph : cfg.phases) {
+      eos_.push_back(TaitEos{ph.density, ph.gamma, p0, cfg.background_pressure});
+      mu_.push_back(ph.viscosity);
+      c_max_ = std::max(c_max_, eos_.back().sound_speed());
+      nu_max_ = std::max(nu_max_, ph.viscosity / ph.density);
+    }
+    for (std::size_t a = 0; a < mu_.size(); ++a)
+      for (std::size_t b = 0; b < mu_.size(); ++b) mu_pair_.push_back(ViscousHuAdams2006::pair_viscosity(mu_[a], mu_[b]));
+    for (int d = 0; d < D; ++d) gravity_.g[d] = cfg.gravity.empty() ? 0 : cfg.gravity[d];
+    gravity_.ramp_time = cfg.gravity_ramp_time;
+    w_self_ = kernel.value(0);
+  }
+
+  const std::vector<TaitEos>& eos() const { return eos_; }
+  Real max_sound_speed() const { return c_max_; }
+  VecD gravity_at(Real t) const { return gravity_.at(t); }
+
+  /// Density, pressure, wall fields and accelerations at the current positions.
+  void evaluate(System& s) {
+    s.update_lists();
+    const bool weighted = s.cfg.pressure_term == PressureTerm::DensityWeighted;
+    const bool sharp = s.cfg.interface_sharpness > 0;
+    if (s.cfg.density == DensityMethod::Summation) {
+      if (weighted) sharp ? evaluate_with<Pairs::Kept, PressureWeighted, Viscous, Sharpness>(s)
+                          : evaluate_with<Pairs::Kept, PressureWeighted, Viscous>(s);
+      else sharp ? evaluate_with<Pairs::Kept, Pressure, Viscous, Sharpness>(s) : evaluate_with<Pairs::Kept, Pressure, Viscous>(s);
+    } else {
+      if (weighted) sharp ? evaluate_with<Pairs::List, PressureWeighted, Viscous, Sharpness>(s)
+                          : evaluate_with<Pairs::List, PressureWeighted, Viscous>(s);
+      else sharp ? evaluate_with<Pairs::List, Pressure, Viscous, Sharpness>(s) : evaluate_with<Pairs::List, Pressure, Viscous>(s);
+    }
+  }
+
+  /// Advances `s` by one step of size s.dt (Störmer–Verlet):
+  ///   u½ = uⁿ + ½Δt aⁿ;  xⁿ⁺¹ = xⁿ + Δt u½;  [continuity: ρⁿ⁺¹ = ρⁿ + Δt D(xⁿ, u½)];
+  ///   aⁿ⁺¹ = a(xⁿ⁺¹, ρⁿ⁺¹, u½);  uⁿ⁺¹ = u½ + ½Δt aⁿ⁺¹.
+  /// With the continuity form the density is advanced like a position, with the rate of the
+  /// new half-step velocity; using the old rate instead makes the acoustic coupling of u and ρ
+  /// a forward-Euler update, which is unconditionally unstable.
+  StepScan step(System& s) {
+    const Real dt = s.dt;
+    const std::size_t n = s.fluid.size();
+    VecD* x = s.fluid.x.data();
+    VecD* v = s.fluid.v.data();
+    const VecD* a = s.fluid.a.data();
+    std::uint64_t rate_pairs = 0;
+    if (s.cfg.density == DensityMethod::Continuity) {
+      const auto ctx = s.pair_context();
+      rate_.prepare(ctx, omp_get_max_threads());
+      const std::tuple<Continuity> terms{Continuity{}};
+      Real* rho = s.fluid.rho.data();
+      Real* drho = s.fluid.drho.data();
+      #pragma omp parallel
+      {
+        #pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
+        rate_.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+          drho[i] = rho[i] * sum.template get<sum::velocity_divergence>();
+        });
+        #pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          rho[i] += dt * drho[i];
+          x[i] += dt * v[i];
+          s.wrap_periodic(x[i]);
+        }
+      }
+      rate_pairs = rate_.pairs();
+    } else {
+      #pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        v[i] += (0.5 * dt) * a[i];
+        x[i] += dt * v[i];
+        s.wrap_periodic(x[i]);
+      }
+    }
+    s.time += dt;
+    ++s.steps;
+    evaluate(s);
+    s.pairs += rate_pairs;
+    return kick_and_scan(s, 0.5 * dt);
+  }
+
+  /// dρ/dt of the continuity form (eq. 11) at the current positions and velocities.
+  void density_rate(System& s) {
+    const auto ctx = s.pair_context();
+    rate_.prepare(ctx, omp_get_max_threads());
+    const std::tuple<Continuity> terms{Continuity{}};
+    FluidSet<D>& f = s.fluid;
+    #pragma omp parallel
+    rate_.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.drho[i] = f.rho[i] * sum.template get<sum::velocity_divergence>(); });
+  }
+
+  /// The end-of-step scan without a kick (after construction or a restore).
+  StepScan scan(System& s) { return kick_and_scan(s, 0); }
+
+  /// Next time step from the acoustic, viscous and body-force limits (and the case's maximum).
+  Real time_step(System& s, const StepScan& scan) const {
+    const Real h = s.kernel.h;
+    Real dt = s.cfg.cfl * h / (c_max_ + std::sqrt(scan.vmax2));
+    s.limit = StepLimit::Acoustic;
+    if (nu_max_ > 0) {
+      const Real dv = s.cfg.viscous_factor * h * h / nu_max_;
+      if (dv < dt) { dt = dv; s.limit = StepLimit::Viscous; }
+    }
+    if (scan.amax2 > 0) {
+      const Real df = s.cfg.force_factor * std::sqrt(h / std::sqrt(scan.amax2));
+      if (df < dt) { dt = df; s.limit = StepLimit::BodyForce; }
+    }
+    if (s.cfg.dt_max > 0 && s.cfg.dt_max < dt) { dt = s.cfg.dt_max; s.limit = StepLimit::Maximum; }
+    return dt;
+  }
+
+  /// The speed beyond which a run is unstable: the sound speed (a blow-up in WCSPH).
+  Real speed_limit() const { return c_max_; }
+
+ private:
+  // The three passes at the current positions, in one parallel region.
+  template <Pairs ForceSrc, class PressureT, class... ForceTerms>
+  void evaluate_with(System& s) {
+    auto& force = std::get<ForcePass<ForceSrc, PressureT, ForceTerms...>>(force_passes_);
+    const auto ctx = s.pair_context();
+    const int nt = omp_get_max_threads();
+    const std::size_t nph = eos_.size();
+    const std::size_t nw = s.walls.size();
+    const bool summation = s.cfg.density == DensityMethod::Summation;
+    if (summation) density_.prepare(ctx, nt);
+    else state_.prepare(ctx, nt);
+    wall_.prepare(nw, nph > 1 ? nph + 1 : 1, nt);
+    force.prepare(ctx, nt);
+    wall_phase_pressure_.resize(nw * nph);
+
+    const VecD body = gravity_.at(s.time);
+    const Real damping = s.time < s.cfg.damping_until ? s.cfg.damping_rate : 0;  // settling only
+    const Real p_bg = s.cfg.background_pressure;
+    const std::tuple<PressureT, ForceTerms...> force_terms = make_force_terms<PressureT, ForceTerms...>(s.cfg);
+    const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
+    const WallExtrapolation wall_term{nph > 1};
+    FluidSet<D>& f = s.fluid;
+    WallSet<D>& w = s.walls;
+    Real* pw_phase = wall_phase_pressure_.data();
+    const TaitEos* eos = eos_.data();
+    #pragma omp parallel
+    {
+      if (summation) {
+        density_.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
+          const Real sigma = sum.template get<sum::number_density>();
+          f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
+          f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+          f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
+        });
+      } else {
+        state_.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
+          f.vol[i] = f.mass[i] / f.rho[i];
+          f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
+        });
+      }
+      // Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
+      // the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
+      // sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into
+      // the pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
+      wall_.run(ctx, wall_term, [&](std::size_t k, const typename WallAdami2012<D>::Accumulator* acc) {
+        const Real p_all = WallAdami2012<D>::pressure(acc[0], body, p_bg);
+        w.p[k] = p_all;
+        for (std::size_t q = 0; q < nph; ++q)
+          pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
+        w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
+      });
+      force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
+        f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
+      });
+    }
+    s.pairs = (summation ? density_.pairs() : state_.pairs()) + wall_.pairs() + force.pairs();
+  }
+
+  template <class PressureT, class... Rest>
+  std::tuple<PressureT, Rest...> make_force_terms(const SimulationConfig& cfg) const {
+    const std::size_t nph = eos_.size();
+    PressureT pressure{};
+    pressure.wall_pressure = wall_phase_pressure_.data();
+    pressure.phases = nph;
+    if constexpr (std::is_same_v<PressureT, PressureWeighted>) pressure.eos = eos_.data();
+    auto make = [&]<class T>() -> T {
+      if constexpr (std::is_same_v<T, Viscous>) return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
+      else return Sharpness{cfg.interface_sharpness};
+    };
+    return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
+  }
+
+  // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
+  // step: largest speed and acceleration, and the stability checks.
+  StepScan kick_and_scan(System& s, Real kick) {
+    const std::size_t n = s.fluid.size();
+    VecD* v = s.fluid.v.data();
+    const VecD* a = s.fluid.a.data();
+    const VecD* x = s.fluid.x.data();
+    const Real* rho = s.fluid.rho.data();
+    const std::int32_t* ph = s.fluid.phase.data();
+    const Real vlimit2 = c_max_ * c_max_;
+    const Real max_dev = s.cfg.max_density_deviation;
+    const TaitEos* eos = eos_.data();
+    Real vmax2 = 0, amax2 = 0;
+    std::size_t bad = n;
+    #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2) reduction(min : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kick != 0) v[i] += kick * a[i];
+      const Real v2 = norm2(v[i]);
+      vmax2 = std::max(vmax2, v2);
+      amax2 = std::max(amax2, norm2(a[i]));
+      const Real dev = std::abs(rho[i] / eos[ph[i]].rho0 - 1);
+      bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(x[i]));
+      ok = ok && dev <= max_dev && v2 <= vlimit2;
+      if (!ok) bad = std::min(bad, i);
+    }
+    return StepScan{vmax2, amax2, bad == n ? std::numeric_limits<std::size_t>::max() : bad};
+  }
+
+  std::vector<TaitEos> eos_;
+  std::vector<Real> mu_;
+  std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
+  Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
+  Gravity<D> gravity_;
+  std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
+  DensityPass density_;
+  StatePass state_;
+  RatePass rate_;
+  WallPass wall_;
+  std::tuple<ForcePass<Pairs::Kept, Pressure, Viscous>, ForcePass<Pairs::Kept, Pressure, Viscous, Sharpness>,
+             ForcePass<Pairs::Kept, PressureWeighted, Viscous>, ForcePass<Pairs::Kept, PressureWeighted, Viscous, Sharpness>,
+             ForcePass<Pairs::List, Pressure, Viscous>, ForcePass<Pairs::List, Pressure, Viscous, Sharpness>,
+             ForcePass<Pairs::List, PressureWeighted, Viscous>, ForcePass<Pairs::List, PressureWeighted, Viscous, Sharpness>>
+      force_passes_;
+};
+
+}  // namespace sphase

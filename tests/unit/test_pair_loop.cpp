@@ -1,0 +1,247 @@
+// The pass structure: terms read only the fields they declare, the enabled field set follows
+// the scheme and the case, the interface-sharpness term on hand-placed particles, particles
+// inserted and removed during a run (ids, lists, checkpoints), and the halo fields derived
+// from the declarations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <set>
+
+#include "io/io_test_dir.hpp"
+#include "sphase/engine/solver.hpp"
+#include "sphase/io/checkpoint.hpp"
+#include "sphase/kernels/kernels.hpp"
+
+using namespace sphase;
+
+namespace {
+
+double dw2(double r, double h) {
+  const double q = r / h;
+  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * (-5.0 * q * std::pow(1 - q / 2, 3)) / h;
+}
+
+SimulationConfig periodic_two_phase(double dx) {
+  SimulationConfig c;
+  c.dim = 2;
+  c.domain_min = {0, 0};
+  c.domain_max = {1, 1};
+  for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.dx = dx;
+  c.h_over_dx = 1.5;
+  c.phases = {{"water", 1000, 1e-3, 7}, {"air", 1.2, 1.8e-5, 1.4}};
+  c.sound_speed = 20;
+  c.background_pressure = 500;
+  c.gravity = {0, 0};
+  return c;
+}
+
+cases::FluidLattice<2> jittered(double dx, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  cases::FluidLattice<2> fl;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5 + u(rng)) * dx, (j + 0.5 + u(rng)) * dx}});
+      fl.phase.push_back(j < n / 2 ? 0 : 1);
+    }
+  return fl;
+}
+
+using Solver2 = WcsphSolver<2, WendlandC2<2>>;
+using Scheme2 = WcsphHuAdams2006<2, WendlandC2<2>>;
+
+// A view offers exactly the declared fields: reading another one does not compile.
+template <class View, class Tag>
+concept CanRead = requires(const View& v) { v.template get<Tag>(std::size_t{0}); };
+
+}  // namespace
+
+TEST(PairLoop, ViewsOfferOnlyTheDeclaredFields) {
+  using P = Scheme2::Pressure;
+  static_assert(CanRead<FluidView<2, P::reads>, fluid_field::p>);
+  static_assert(CanRead<FluidView<2, P::reads>, fluid_field::vol>);
+  static_assert(!CanRead<FluidView<2, P::reads>, fluid_field::v>);
+  static_assert(!CanRead<FluidView<2, P::reads>, fluid_field::rho>);
+  static_assert(!CanRead<FluidView<2, Scheme2::NumberDensity::reads>, fluid_field::x>);
+  static_assert(CanRead<WallView<2, Scheme2::Viscous::wall_reads>, wall_field::v_ghost>);
+  static_assert(!CanRead<WallView<2, Scheme2::Viscous::wall_reads>, wall_field::p>);
+  SUCCEED();
+}
+
+// Every column the passes do not read before writing is poisoned with NaN before an
+// evaluation: the result must be bit-identical to an evaluation from clean columns. A term
+// that read a field it does not declare, or a pass that read a field before its writer ran,
+// would carry the NaN into the accelerations.
+TEST(PairLoop, EvaluationReadsOnlyItsInputs) {
+  for (DensityMethod density : {DensityMethod::Summation, DensityMethod::Continuity}) {
+    SimulationConfig c = periodic_two_phase(0.05);
+    c.density = density;
+    c.interface_sharpness = 0.1;
+    auto s = std::make_unique<Solver2>(c, jittered(0.05, 20, 3), cases::WallLattice<2>{});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    for (auto& v : s->fluid().v) v = Vec<2>{{u(rng), u(rng)}};
+    if (density == DensityMethod::Continuity)
+      for (auto& r : s->fluid().rho) r *= 1 + 0.01 * u(rng);
+    s->evaluate();
+    const auto clean = s->fluid().a;
+    const double nan = std::nan("");
+    FluidSet<2>& f = s->fluid();
+    for (auto& a : f.a) a = Vec<2>{{nan, nan}};
+    for (auto& p : f.p) p = nan;
+    for (auto& v : f.vol) v = nan;
+    if (density == DensityMethod::Summation) {
+      for (auto& r : f.rho) r = nan;  // the density pass writes it
+      EXPECT_FALSE(f.is_enabled<fluid_field::drho>());  // not used by the summation form
+    }
+    s->evaluate();
+    ASSERT_EQ(f.a.size(), clean.size());
+    for (std::size_t i = 0; i < clean.size(); ++i) {
+      EXPECT_EQ(f.a[i][0], clean[i][0]) << i;
+      EXPECT_EQ(f.a[i][1], clean[i][1]) << i;
+    }
+  }
+}
+
+TEST(PairLoop, EnabledFieldsFollowTheSchemeAndTheCase) {
+  SimulationConfig c = periodic_two_phase(0.05);
+  const FieldMask summation = Solver2::fluid_fields(c);
+  EXPECT_FALSE(summation & FieldList<fluid_field::drho>::mask);
+  c.output_fields.push_back("density_rate");  // a case that writes it enables it
+  EXPECT_TRUE(Solver2::fluid_fields(c) & FieldList<fluid_field::drho>::mask);
+  c.output_fields.pop_back();
+  c.density = DensityMethod::Continuity;
+  EXPECT_TRUE(Solver2::fluid_fields(c) & FieldList<fluid_field::drho>::mask);
+  // Disabled columns hold nothing.
+  c.density = DensityMethod::Summation;
+  Solver2 s(c, jittered(0.05, 10, 1), {});
+  EXPECT_TRUE(s.fluid().drho.empty());
+  EXPECT_EQ(s.fluid().rho.size(), s.fluid().size());
+}
+
+TEST(InterfaceSharpnessGrenier2009, TwoParticlesByHand) {
+  // Water a and air b, 0.8 dx apart: the sharpness force is the difference of the accelerations
+  // with and without it, −ε (|p_a| V_a² + |p_b| V_b²) ∇_a W_ab / m.
+  const double dx = 0.1, h = 1.5 * dx, eps = 0.08;
+  SimulationConfig c = periodic_two_phase(dx);
+  for (auto& b : c.boundary) b = {BoundaryKind::Open, BoundaryKind::Open};
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.5 + 0.048, 0.5 + 0.064}}};
+  fl.phase = {0, 1};
+  Solver2 without(c, fl, {});
+  c.interface_sharpness = eps;
+  Solver2 with(c, fl, {});
+  const auto& f = with.fluid();
+  const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  const Vec<2> rab = f.x[a] - f.x[b];
+  const double r = norm(rab);
+  const Vec<2> grad = rab * (dw2(r, h) / r);
+  const double coef = eps * (std::abs(f.p[a]) * f.vol[a] * f.vol[a] + std::abs(f.p[b]) * f.vol[b] * f.vol[b]);
+  const Vec<2> expect_a = -coef / f.mass[a] * grad;
+  const Vec<2> got_a = f.a[a] - without.fluid().a[a];
+  ASSERT_GT(norm(expect_a), 0);
+  EXPECT_NEAR(got_a[0], expect_a[0], 1e-9 * norm(expect_a));
+  EXPECT_NEAR(got_a[1], expect_a[1], 1e-9 * norm(expect_a));
+  // Repulsive: a is pushed away from b.
+  EXPECT_GT(dot(got_a, rab), 0);
+  // Antisymmetric: m_b Δa_b = −m_a Δa_a.
+  const Vec<2> got_b = f.a[b] - without.fluid().a[b];
+  EXPECT_NEAR(f.mass[b] * got_b[0], -f.mass[a] * got_a[0], 1e-9 * f.mass[a] * norm(got_a));
+  // Pairs of one phase feel nothing.
+  fl.phase = {0, 0};
+  Solver2 same_off(c, fl, {});
+  c.interface_sharpness = 0;
+  Solver2 same_none(c, fl, {});
+  EXPECT_EQ(same_off.fluid().a[0][0], same_none.fluid().a[0][0]);
+  EXPECT_EQ(same_off.fluid().a[0][1], same_none.fluid().a[0][1]);
+}
+
+TEST(InterfaceSharpnessGrenier2009, ConservesMomentum) {
+  SimulationConfig c = periodic_two_phase(0.05);
+  c.interface_sharpness = 0.5;
+  Solver2 s(c, jittered(0.05, 20, 11), {});
+  Vec<2> total{};
+  double scale = 0;
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) {
+    total += s.fluid().mass[i] * s.fluid().a[i];
+    scale += s.fluid().mass[i] * norm(s.fluid().a[i]);
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LT(norm(total), 1e-13 * scale);
+}
+
+// Particles inserted and removed during a run: ids stay unique, the lists are rebuilt (the
+// new particles interact), and a checkpoint of the changed set restarts bit for bit.
+TEST(ParticlesComeAndGo, InsertAndRemoveInTheMiddleOfARun) {
+  const io::test_support::ScratchDir dir;
+  SimulationConfig c = periodic_two_phase(0.05);
+  c.phases.pop_back();                 // water only
+  c.max_density_deviation = 5;         // the inserted copies start 1/3 spacing apart
+  auto lattice = jittered(0.05, 20, 21);
+  for (auto& ph : lattice.phase) ph = 0;
+  auto s = std::make_unique<Solver2>(c, lattice, cases::WallLattice<2>{});
+  for (int k = 0; k < 5; ++k) s->step();
+  const std::size_t n0 = s->fluid().size();
+  const std::int64_t next0 = s->fluid().next_id();
+  EXPECT_EQ(next0, static_cast<std::int64_t>(n0));
+  const long builds0 = s->list_builds();
+  // Three copies of particle 7, each moved a third of a spacing along x.
+  int k = 0;
+  s->insert_particles(7, 3, [&](std::size_t i) { s->fluid().x[i][0] += (++k) * 0.05 / 3; });
+  EXPECT_EQ(s->fluid().size(), n0 + 3);
+  EXPECT_EQ(s->list_builds(), builds0 + 1);
+  EXPECT_EQ(s->fluid().next_id(), next0 + 3);
+  std::set<std::int64_t> ids(s->fluid().id.begin(), s->fluid().id.end());
+  EXPECT_EQ(ids.size(), n0 + 3);
+  EXPECT_TRUE(ids.count(next0) && ids.count(next0 + 2));
+  for (auto r : s->fluid().rho) EXPECT_TRUE(std::isfinite(r));
+  for (int j = 0; j < 5; ++j) s->step();
+  // Remove every particle of id ≡ 0 mod 10.
+  std::vector<std::uint8_t> remove(s->fluid().size());
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < remove.size(); ++i) removed += remove[i] = s->fluid().id[i] % 10 == 0;
+  s->remove_particles(remove);
+  EXPECT_EQ(s->fluid().size(), n0 + 3 - removed);
+  EXPECT_EQ(s->fluid().next_id(), next0 + 3);  // ids are never reused
+  for (int j = 0; j < 5; ++j) s->step();
+
+  // Checkpoint the changed set, continue both, compare bit for bit.
+  io::CheckpointInfo info;
+  info.kernel = WendlandC2<2>::name;
+  io::write_checkpoint<2>(dir / "c.h5", info, s->state());
+  const auto back = io::read_checkpoint<2>(dir / "c.h5", WendlandC2<2>::name, Solver2::fluid_fields(c));
+  EXPECT_EQ(back.state.fluid.size(), s->fluid().size());
+  EXPECT_EQ(back.state.fluid.next_id(), next0 + 3);
+  auto r = std::make_unique<Solver2>(c, lattice, cases::WallLattice<2>{});
+  r->restore(back.state);
+  for (int j = 0; j < 20; ++j) {
+    s->step();
+    r->step();
+  }
+  ASSERT_EQ(r->fluid().size(), s->fluid().size());
+  EXPECT_EQ(r->fluid().id, s->fluid().id);
+  EXPECT_EQ(r->fluid().x, s->fluid().x);
+  EXPECT_EQ(r->fluid().v, s->fluid().v);
+  // A new insertion after the restart continues the ids.
+  r->insert_particles(0, 1, [](std::size_t) {});
+  EXPECT_EQ(r->fluid().next_id(), next0 + 4);
+}
+
+TEST(PairLoop, HaloFieldsFollowFromTheDeclarations) {
+  // What a rank must receive from its neighbours before each pass: the fields written by the
+  // passes before it that it reads (MPI ranks will exchange exactly these).
+  SimulationConfig c = periodic_two_phase(0.05);
+  const auto h = Scheme2::halo_fields(c);
+  ASSERT_EQ(h.size(), 3u);  // before the density, wall and force passes
+  // The force pass reads the pressure, volume and velocity of its neighbours; p and vol are
+  // written by the density pass.
+  EXPECT_TRUE(h[2].fluid & FieldList<fluid_field::p>::mask);
+  EXPECT_TRUE(h[2].fluid & FieldList<fluid_field::vol>::mask);
+  EXPECT_TRUE(h[2].fluid & FieldList<fluid_field::v>::mask);
+  EXPECT_FALSE(h[2].fluid & FieldList<fluid_field::a>::mask);
+  // The density pass needs only positions.
+  EXPECT_EQ(h[0].fluid, FieldList<fluid_field::x>::mask);
+}
