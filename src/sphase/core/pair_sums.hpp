@@ -5,7 +5,6 @@
 // pass's finishing step turns the totals into particle fields.
 #include <cstddef>
 #include <string_view>
-#include <tuple>
 #include <type_traits>
 
 #include "sphase/core/types.hpp"
@@ -27,18 +26,41 @@ struct SumList {
   template <class T> static constexpr bool contains = (std::is_same_v<T, Q> || ...);
 };
 
+/// A plain aggregate of values (trivially copyable, no padding for the empty end), so that
+/// per-thread accumulators can live in raw buffers and have the size of their values.
+template <class... T> struct ValuePack {};
+template <class H, class... T>
+struct ValuePack<H, T...> {
+  H head{};
+  [[no_unique_address]] ValuePack<T...> tail{};
+};
+
+template <std::size_t K, class H, class... T>
+constexpr auto& pack_get(ValuePack<H, T...>& p) {
+  if constexpr (K == 0) return p.head;
+  else return pack_get<K - 1>(p.tail);
+}
+template <std::size_t K, class H, class... T>
+constexpr const auto& pack_get(const ValuePack<H, T...>& p) {
+  if constexpr (K == 0) return p.head;
+  else return pack_get<K - 1>(p.tail);
+}
+
 /// Values of the quantities Q... for one particle (or one pair's contribution to it).
 template <int D, class List> struct Sums;
 
 template <int D, class... Q>
 struct Sums<D, SumList<Q...>> {
   using List = SumList<Q...>;
-  std::tuple<typename Q::template type<D>...> values{};
+  ValuePack<typename Q::template type<D>...> values{};
+
+  Sums() = default;
+  constexpr explicit Sums(const typename Q::template type<D>&... v) requires(sizeof...(Q) > 0) { set(v...); }
 
   template <class T> static constexpr bool has = List::template contains<T>;
 
-  template <class T> constexpr auto& get() { return std::get<index<T>()>(values); }
-  template <class T> constexpr const auto& get() const { return std::get<index<T>()>(values); }
+  template <class T> constexpr auto& get() { return pack_get<index<T>()>(values); }
+  template <class T> constexpr const auto& get() const { return pack_get<index<T>()>(values); }
 
   constexpr Sums& operator+=(const Sums& o) {
     ((get<Q>() += o.template get<Q>()), ...);
@@ -46,6 +68,7 @@ struct Sums<D, SumList<Q...>> {
   }
 
  private:
+  constexpr void set(const typename Q::template type<D>&... v) { ((get<Q>() = v), ...); }
   template <class T> static constexpr std::size_t index() {
     static_assert(has<T>, "quantity not summed here");
     std::size_t k = 0, found = 0;

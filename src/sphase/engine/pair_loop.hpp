@@ -27,8 +27,11 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -53,6 +56,45 @@ struct KeptPairs {
   std::vector<Real> fluid_f, wall_w, wall_f;
 };
 
+/// Per-thread accumulators of the passes: one buffer per thread, reused by every pass of a
+/// step (a pass's sums are finished before the next pass starts), so memory is that of the
+/// largest pass, not the sum of all.
+class PassScratch {
+ public:
+  /// Call outside the parallel region.
+  void prepare(int threads) {
+    buffers_.resize(static_cast<std::size_t>(threads));
+    bases_.resize(static_cast<std::size_t>(threads));
+  }
+  /// This thread's buffer as n value-initialised T (T trivially copyable).
+  template <class T>
+  T* zeroed(std::size_t n) {
+    static_assert(std::is_trivially_copyable_v<T> && alignof(T) <= alignof(std::max_align_t));
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    auto& b = buffers_[t];
+    const std::size_t words = (n * sizeof(T) + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+    if (b.size() < words) b.resize(words);
+    T* p = reinterpret_cast<T*>(b.data());
+    std::uninitialized_value_construct_n(p, n);
+    bases_[t] = p;
+    return p;
+  }
+  /// Thread t's buffer (after the barrier that ends the pair loop).
+  template <class T>
+  const T* of(int t) const { return static_cast<const T*>(bases_[static_cast<std::size_t>(t)]); }
+  /// Σ_t buffer_t[i] over the first nt threads, in thread order.
+  template <class T>
+  T thread_sum(int nt, std::size_t i) const {
+    T sum{};
+    for (int t = 0; t < nt; ++t) sum += of<T>(t)[i];
+    return sum;
+  }
+
+ private:
+  std::vector<std::vector<std::max_align_t>> buffers_;
+  std::vector<void*> bases_;
+};
+
 /// What a pass runs over.
 template <int D, class Kernel>
 struct PairLoopContext {
@@ -61,6 +103,7 @@ struct PairLoopContext {
   const NeighborList<D>* fluid_nbrs;  // half list
   const NeighborList<D>* wall_nbrs;
   KeptPairs* kept;
+  PassScratch* scratch;
   Box<D> box;
   Kernel kernel;
   Real support;
@@ -112,14 +155,6 @@ inline void add_all(Into& into, const std::tuple<Results...>& res, SumList<Q...>
   (add_folded<Q>(into, res, std::index_sequence_for<Results...>{}), ...);
 }
 
-/// Σ_t scratch[t][i] over the first nt per-thread accumulators, in thread order.
-template <class T>
-inline T thread_sum(const std::vector<std::vector<T>>& scratch, int nt, std::size_t i) {
-  T sum{};
-  for (int t = 0; t < nt; ++t) sum += scratch[static_cast<std::size_t>(t)][i];
-  return sum;
-}
-
 }  // namespace detail
 
 /// A pass over fluid–fluid pairs (source FluidSrc) and fluid–wall pairs (WallSrc) running the
@@ -135,10 +170,9 @@ class PairPass {
   // Contributions go to neighbours (and need a barrier before finishing) only over fluid pairs.
   static constexpr bool scatters = fluid_pairs;
 
-  /// Sizes the per-thread accumulators and kept-pair arrays; call outside the parallel region.
+  /// Sizes the kept-pair arrays; call outside the parallel region.
   template <class Kernel>
-  void prepare(const PairLoopContext<D, Kernel>& c, int threads) {
-    if constexpr (scatters) scratch_.resize(static_cast<std::size_t>(threads));
+  void prepare(const PairLoopContext<D, Kernel>& c) {
     if constexpr (FluidSrc == Pairs::ListKeep) {
       c.kept->fluid_f.resize(c.fluid_nbrs->entry_count());
       c.kept->fluid_j.resize(c.fluid_nbrs->entry_count());
@@ -168,11 +202,7 @@ class PairPass {
     const auto fviews = std::make_tuple(FluidView<D, typename Terms::reads>(*c.fluid)...);
     const auto wviews = std::make_tuple(WallView<D, typename detail::WallReadsOf<Terms>::type>(*c.walls)...);
     Total* acc = nullptr;
-    if constexpr (scatters) {
-      auto& mine = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      mine.assign(n, Total{});
-      acc = mine.data();
-    }
+    if constexpr (scatters) acc = c.scratch->template zeroed<Total>(n);
     std::uint64_t np = 0;
     #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -266,7 +296,7 @@ class PairPass {
     if constexpr (scatters) {
       const int nt = omp_get_num_threads();
       #pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) finish(i, detail::thread_sum(scratch_, nt, i));
+      for (std::size_t i = 0; i < n; ++i) finish(i, c.scratch->template thread_sum<Total>(nt, i));
     }
   }
 
@@ -307,7 +337,6 @@ class PairPass {
     else return std::tuple<>{};
   }
 
-  std::vector<std::vector<Total>> scratch_;
   std::atomic<std::uint64_t> pairs_{0};
 };
 
@@ -320,10 +349,9 @@ class WallScatterPass {
  public:
   using Acc = typename Term::Accumulator;
 
-  void prepare(std::size_t wall_count, std::size_t slots, int threads) {
+  void prepare(std::size_t wall_count, std::size_t slots) {
     slots_ = slots;
     nw_ = wall_count;
-    scratch_.resize(static_cast<std::size_t>(threads));
     pairs_.store(0, std::memory_order_relaxed);
   }
 
@@ -336,8 +364,7 @@ class WallScatterPass {
     const KeptPairs& kept = *c.kept;
     const FluidView<D, typename Term::reads> fv(*c.fluid);
     const std::size_t slots = slots_;
-    std::vector<Acc>& mine = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-    mine.assign(nw_ * slots, Acc{});
+    Acc* mine = c.scratch->template zeroed<Acc>(nw_ * slots);
     std::uint64_t np = 0;
     #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -357,7 +384,7 @@ class WallScatterPass {
     for (std::size_t w = 0; w < nw_; ++w) {
       std::array<Acc, Term::max_slots> merged{};
       for (int t = 0; t < nt; ++t)
-        for (std::size_t k = 0; k < slots; ++k) merged[k].merge(scratch_[static_cast<std::size_t>(t)][w * slots + k]);
+        for (std::size_t k = 0; k < slots; ++k) merged[k].merge(c.scratch->template of<Acc>(t)[w * slots + k]);
       finish(w, merged.data());
     }
   }
@@ -366,7 +393,6 @@ class WallScatterPass {
 
  private:
   std::size_t slots_ = 1, nw_ = 0;
-  std::vector<std::vector<Acc>> scratch_;
   std::atomic<std::uint64_t> pairs_{0};
 };
 

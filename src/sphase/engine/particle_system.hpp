@@ -28,6 +28,7 @@ struct ParticleSystem {
   CellList<D> fluid_cells, wall_cells;
   NeighborList<D> fluid_nbrs, wall_nbrs;  // fluid→fluid (half) and fluid→wall within list_radius
   KeptPairs kept;
+  PassScratch scratch;                    // per-thread accumulators of the passes
   std::vector<VecD> x_at_build;           // positions when the lists were built
   bool lists_built = false;
   long list_builds = 0;
@@ -40,8 +41,10 @@ struct ParticleSystem {
 
   explicit ParticleSystem(const SimulationConfig& c) : cfg(c), kernel(c.h_over_dx * c.dx), support(c.support()) {}
 
+  /// What the passes run over (call outside a parallel region).
   PairLoopContext<D, Kernel> pair_context() {
-    return {&fluid, &walls, &fluid_nbrs, &wall_nbrs, &kept, box, kernel, support};
+    scratch.prepare(omp_get_max_threads());
+    return {&fluid, &walls, &fluid_nbrs, &wall_nbrs, &kept, &scratch, box, kernel, support};
   }
 
   void wrap_periodic(VecD& x) const {

@@ -68,9 +68,7 @@ class WcsphHuAdams2006 {
   static FieldMask fluid_fields(const SimulationConfig& cfg) {
     FieldMask m = FieldList<fluid_field::x, fluid_field::v, fluid_field::a, fluid_field::mass, fluid_field::rho,
                             fluid_field::vol, fluid_field::p, fluid_field::phase, fluid_field::id>::mask;
-    m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | Viscous::reads::mask;
-    m |= cfg.pressure_term == PressureTerm::DensityWeighted ? PressureWeighted::reads::mask : Pressure::reads::mask;
-    if (cfg.interface_sharpness > 0) m |= Sharpness::reads::mask;
+    m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | force_reads(cfg).fluid;
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
     return m;
   }
@@ -95,11 +93,8 @@ class WcsphHuAdams2006 {
     pass(continuity ? FieldMask{0} : NumberDensity::reads::mask, 0,
          continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask, 0);
     pass(WallExtrapolation::reads::mask, 0, 0, FieldList<wall_field::p, wall_field::v_ghost>::mask);
-    const bool weighted = cfg.pressure_term == PressureTerm::DensityWeighted;
-    FieldMask force_reads = Viscous::reads::mask | (weighted ? PressureWeighted::reads::mask : Pressure::reads::mask);
-    if (cfg.interface_sharpness > 0) force_reads |= Sharpness::reads::mask;
-    const FieldMask force_wall_reads = Viscous::wall_reads::mask | Pressure::wall_reads::mask;
-    pass(force_reads, force_wall_reads, FieldList<a>::mask, 0);
+    const HaloFields force = force_reads(cfg);
+    pass(force.fluid, force.walls, FieldList<a>::mask, 0);
     return out;
   }
 
@@ -128,17 +123,35 @@ class WcsphHuAdams2006 {
   /// Density, pressure, wall fields and accelerations at the current positions.
   void evaluate(System& s) {
     s.update_lists();
-    const bool weighted = s.cfg.pressure_term == PressureTerm::DensityWeighted;
-    const bool sharp = s.cfg.interface_sharpness > 0;
-    if (s.cfg.density == DensityMethod::Summation) {
-      if (weighted) sharp ? evaluate_with<Pairs::Kept, PressureWeighted, Viscous, Sharpness>(s)
-                          : evaluate_with<Pairs::Kept, PressureWeighted, Viscous>(s);
-      else sharp ? evaluate_with<Pairs::Kept, Pressure, Viscous, Sharpness>(s) : evaluate_with<Pairs::Kept, Pressure, Viscous>(s);
-    } else {
-      if (weighted) sharp ? evaluate_with<Pairs::List, PressureWeighted, Viscous, Sharpness>(s)
-                          : evaluate_with<Pairs::List, PressureWeighted, Viscous>(s);
-      else sharp ? evaluate_with<Pairs::List, Pressure, Viscous, Sharpness>(s) : evaluate_with<Pairs::List, Pressure, Viscous>(s);
-    }
+    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() { evaluate_with<ForceSrc, ForceTerms...>(s); });
+  }
+
+  /// Fluid and wall fields read by the force pass the case selects.
+  static HaloFields force_reads(const SimulationConfig& cfg) {
+    HaloFields r;
+    with_force_terms(cfg, [&]<Pairs, class... T>() {
+      r.fluid = (FieldMask{0} | ... | T::reads::mask);
+      r.walls = (FieldMask{0} | ... | detail::WallReadsOf<T>::type::mask);
+    });
+    return r;
+  }
+
+  /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
+  /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
+  /// its terms. One compiled pass per combination; the choice is made here, once per step.
+  template <class F>
+  static void with_force_terms(const SimulationConfig& cfg, F&& f) {
+    const bool sharp = cfg.interface_sharpness > 0;
+    auto with_sharpness = [&]<Pairs Src, class PressureT>() {
+      if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness>();
+      else f.template operator()<Src, PressureT, Viscous>();
+    };
+    auto with_pressure = [&]<Pairs Src>() {
+      if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
+      else with_sharpness.template operator()<Src, Pressure>();
+    };
+    if (cfg.density == DensityMethod::Summation) with_pressure.template operator()<Pairs::Kept>();
+    else with_pressure.template operator()<Pairs::List>();
   }
 
   /// Advances `s` by one step of size s.dt (Störmer–Verlet):
@@ -156,7 +169,8 @@ class WcsphHuAdams2006 {
     std::uint64_t rate_pairs = 0;
     if (s.cfg.density == DensityMethod::Continuity) {
       const auto ctx = s.pair_context();
-      rate_.prepare(ctx, omp_get_max_threads());
+      RatePass rate;
+      rate.prepare(ctx);
       const std::tuple<Continuity> terms{Continuity{}};
       Real* rho = s.fluid.rho.data();
       Real* drho = s.fluid.drho.data();
@@ -164,7 +178,7 @@ class WcsphHuAdams2006 {
       {
         #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
-        rate_.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+        rate.run(ctx, terms, [&](std::size_t i, const auto& sum) {
           drho[i] = rho[i] * sum.template get<sum::velocity_divergence>();
         });
         #pragma omp for schedule(static)
@@ -174,7 +188,7 @@ class WcsphHuAdams2006 {
           s.wrap_periodic(x[i]);
         }
       }
-      rate_pairs = rate_.pairs();
+      rate_pairs = rate.pairs();
     } else {
       #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
@@ -193,11 +207,12 @@ class WcsphHuAdams2006 {
   /// dρ/dt of the continuity form (eq. 11) at the current positions and velocities.
   void density_rate(System& s) {
     const auto ctx = s.pair_context();
-    rate_.prepare(ctx, omp_get_max_threads());
+    RatePass rate;
+    rate.prepare(ctx);
     const std::tuple<Continuity> terms{Continuity{}};
     FluidSet<D>& f = s.fluid;
     #pragma omp parallel
-    rate_.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.drho[i] = f.rho[i] * sum.template get<sum::velocity_divergence>(); });
+    rate.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.drho[i] = f.rho[i] * sum.template get<sum::velocity_divergence>(); });
   }
 
   /// The end-of-step scan without a kick (after construction or a restore).
@@ -227,16 +242,18 @@ class WcsphHuAdams2006 {
   // The three passes at the current positions, in one parallel region.
   template <Pairs ForceSrc, class PressureT, class... ForceTerms>
   void evaluate_with(System& s) {
-    auto& force = std::get<ForcePass<ForceSrc, PressureT, ForceTerms...>>(force_passes_);
+    DensityPass density;
+    StatePass state;
+    WallPass wall;
+    ForcePass<ForceSrc, PressureT, ForceTerms...> force;
     const auto ctx = s.pair_context();
-    const int nt = omp_get_max_threads();
     const std::size_t nph = eos_.size();
     const std::size_t nw = s.walls.size();
     const bool summation = s.cfg.density == DensityMethod::Summation;
-    if (summation) density_.prepare(ctx, nt);
-    else state_.prepare(ctx, nt);
-    wall_.prepare(nw, nph > 1 ? nph + 1 : 1, nt);
-    force.prepare(ctx, nt);
+    if (summation) density.prepare(ctx);
+    else state.prepare(ctx);
+    wall.prepare(nw, nph > 1 ? nph + 1 : 1);
+    force.prepare(ctx);
     wall_phase_pressure_.resize(nw * nph);
 
     const VecD body = gravity_.at(s.time);
@@ -252,14 +269,14 @@ class WcsphHuAdams2006 {
     #pragma omp parallel
     {
       if (summation) {
-        density_.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
+        density.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
           const Real sigma = sum.template get<sum::number_density>();
           f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
           f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
           f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
         });
       } else {
-        state_.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
+        state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
           f.vol[i] = f.mass[i] / f.rho[i];
           f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
         });
@@ -268,7 +285,7 @@ class WcsphHuAdams2006 {
       // the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
       // sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into
       // the pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
-      wall_.run(ctx, wall_term, [&](std::size_t k, const typename WallAdami2012<D>::Accumulator* acc) {
+      wall.run(ctx, wall_term, [&](std::size_t k, const typename WallAdami2012<D>::Accumulator* acc) {
         const Real p_all = WallAdami2012<D>::pressure(acc[0], body, p_bg);
         w.p[k] = p_all;
         for (std::size_t q = 0; q < nph; ++q)
@@ -279,7 +296,7 @@ class WcsphHuAdams2006 {
         f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
       });
     }
-    s.pairs = (summation ? density_.pairs() : state_.pairs()) + wall_.pairs() + force.pairs();
+    s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
   }
 
   template <class PressureT, class... Rest>
@@ -330,15 +347,6 @@ class WcsphHuAdams2006 {
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
-  DensityPass density_;
-  StatePass state_;
-  RatePass rate_;
-  WallPass wall_;
-  std::tuple<ForcePass<Pairs::Kept, Pressure, Viscous>, ForcePass<Pairs::Kept, Pressure, Viscous, Sharpness>,
-             ForcePass<Pairs::Kept, PressureWeighted, Viscous>, ForcePass<Pairs::Kept, PressureWeighted, Viscous, Sharpness>,
-             ForcePass<Pairs::List, Pressure, Viscous>, ForcePass<Pairs::List, Pressure, Viscous, Sharpness>,
-             ForcePass<Pairs::List, PressureWeighted, Viscous>, ForcePass<Pairs::List, PressureWeighted, Viscous, Sharpness>>
-      force_passes_;
 };
 
 }  // namespace sphase

@@ -28,12 +28,12 @@ struct ContinuityColagrossi2003 {
     PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> grad = g.grad();
       const Vec<D> uab = a.v - b.v;
-      return {{std::make_tuple(ContinuityColagrossi2003::pair(uab, grad, b.vol))},
-              {std::make_tuple(ContinuityColagrossi2003::pair(uab, grad, a.vol))}};
+      return {Sums<D, sums>(ContinuityColagrossi2003::pair(uab, grad, b.vol)),
+              Sums<D, sums>(ContinuityColagrossi2003::pair(uab, grad, a.vol))};
     }
     Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
-      return {std::make_tuple(ContinuityColagrossi2003::pair(Vec<D>(a.v - w.template get<wall_field::v_wall>(k)), g.grad(),
-                                                             w.template get<wall_field::vol>(k)))};
+      return Sums<D, sums>(ContinuityColagrossi2003::pair(Vec<D>(a.v - w.template get<wall_field::v_wall>(k)), g.grad(),
+                                                             w.template get<wall_field::vol>(k)));
     }
   };
 };

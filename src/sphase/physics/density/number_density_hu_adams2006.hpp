@@ -22,13 +22,13 @@ struct NumberDensityHuAdams2006 {
 
     struct Particle {};
     Particle particle(const FluidView<D, reads>&, std::size_t) const { return {}; }
-    Sums<D, sums> self(const Particle&) const { return {std::make_tuple(NumberDensityHuAdams2006::pair(w_self))}; }
+    Sums<D, sums> self(const Particle&) const { return Sums<D, sums>(NumberDensityHuAdams2006::pair(w_self)); }
     PairSums<D, sums> pair(const Particle&, const Particle&, const PairGeometry<D>& g) const {
       const Real w = NumberDensityHuAdams2006::pair(g.w);
-      return {{std::make_tuple(w)}, {std::make_tuple(w)}};
+      return {Sums<D, sums>(w), Sums<D, sums>(w)};
     }
     Sums<D, sums> wall_pair(const Particle&, const WallView<D, FieldList<>>&, std::size_t, const PairGeometry<D>& g) const {
-      return {std::make_tuple(NumberDensityHuAdams2006::pair(g.w))};
+      return Sums<D, sums>(NumberDensityHuAdams2006::pair(g.w));
     }
   };
 };

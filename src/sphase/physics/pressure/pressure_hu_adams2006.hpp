@@ -30,11 +30,11 @@ struct PressureHuAdams2006 {
     }
     PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> f = pair_force(a.p, a.vol, b.p, b.vol, g.grad());
-      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+      return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
     Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
-      return {std::make_tuple(pair_force(a.p, a.vol, p_w, w.template get<wall_field::vol>(k), g.grad()))};
+      return Sums<D, sums>(pair_force(a.p, a.vol, p_w, w.template get<wall_field::vol>(k), g.grad()));
     }
   };
 };

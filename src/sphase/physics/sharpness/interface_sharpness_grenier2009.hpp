@@ -35,7 +35,7 @@ struct InterfaceSharpnessGrenier2009 {
       // Branch-free: ε is zeroed for pairs of one phase.
       const Real eps = a.phase != b.phase ? epsilon : Real(0);
       const Vec<D> f = pair_force(eps, a.p, a.vol, b.p, b.vol, g.grad());
-      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+      return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
   };
 };

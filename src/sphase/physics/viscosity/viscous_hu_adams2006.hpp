@@ -40,12 +40,12 @@ struct ViscousHuAdams2006 {
     }
     PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> f = pair_force(a.mu_row[b.phase], a.vol, b.vol, g.r2 * g.f, g.r2, eta2, Vec<D>(a.v - b.v));
-      return {{std::make_tuple(f)}, {std::make_tuple(-f)}};
+      return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
     Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       if (!w.template get<wall_field::no_slip>(k)) return {};
-      return {std::make_tuple(pair_force(mu[a.phase], a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
-                                         Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))))};
+      return Sums<D, sums>(pair_force(mu[a.phase], a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
+                                         Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))));
     }
   };
 };
