@@ -14,11 +14,11 @@
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
 #include "sphase/engine/dispatch.hpp"
-#include "sphase/engine/runner.hpp"
+#include "sphase/run/runner.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/io/interrupt.hpp"
-#include "sphase/validation/validations.hpp"
+#include "sphase/validation_cases/validations.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "sphase/validation/validations.hpp"
+#include "sphase/validation_cases/validations.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,10 +10,10 @@
 
 #include "sphase/diagnostics/interface_contour.hpp"
 #include "sphase/engine/dispatch.hpp"
-#include "sphase/engine/runner.hpp"
+#include "sphase/run/runner.hpp"
 #include "sphase/io/atomic_file.hpp"
 #include "sphase/io/case_config.hpp"
-#include "sphase/validation/check.hpp"
+#include "sphase/validation_cases/check.hpp"
 
 namespace sphase::validation {
 
