@@ -9,15 +9,20 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <new>
+#include <system_error>
 
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 #include "sphase/engine/dispatch.hpp"
 #include "sphase/engine/runner.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/io/interrupt.hpp"
+#include "sphase/io/output_folder.hpp"
+#include "sphase/io/system_limits.hpp"
 #include "sphase/validation/validations.hpp"
 
 namespace {
@@ -59,18 +64,49 @@ void print_result(const RunResult& r, const std::filesystem::path& out) {
                 out.string().c_str());
 }
 
-int run_case(const std::string& name, const std::vector<std::string>& sets, std::filesystem::path out, bool quiet) {
+/// Builds the particles; a failure or Ctrl-C before the run starts leaves no empty folder behind.
+template <int D, class K>
+std::unique_ptr<WcsphSolver<D, K>> build_solver(const SimulationConfig& cfg, io::OutputFolder* folder) {
+  try {
+    auto solver = std::make_unique<WcsphSolver<D, K>>(cfg);
+    if (io::interrupt_requested()) throw InterruptedError("interrupted while building the particles; nothing was written");
+    return solver;
+  } catch (...) {
+    if (folder) folder->discard_if_unused();
+    throw;
+  }
+}
+
+/// A phase that no region places (or that later regions cover entirely) is probably a mistake.
+template <class Solver>
+void warn_empty_phases(const Solver& s, const SimulationConfig& c) {
+  std::vector<std::size_t> count(c.phases.size(), 0);
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];
+  for (std::size_t k = 0; k < c.phases.size(); ++k)
+    if (count[k] == 0)
+      std::fprintf(stderr, "sphase: warning: phase '%s' has no particle: no region places it, or later regions "
+                           "cover all of it\n", excerpt(c.phases[k].name).c_str());
+}
+
+int run_case(const std::string& name, const std::vector<std::string>& sets, std::filesystem::path out, bool quiet,
+             bool overwrite) {
   const auto file = io::resolve_case(name);
   auto lc = io::load_case(file, sets);
   if (out.empty()) out = std::filesystem::path("output") / lc.config.name;
+  io::check_new_run_folder(out, overwrite);
   RunOptions opt{out, quiet, true, lc.resolved_toml};
   std::printf("sphase: case %s (%s), %d-D, output to %s, %d threads\n", lc.config.name.c_str(),
               file.string().c_str(), lc.config.dim, out.string().c_str(), omp_get_max_threads());
-  io::install_interrupt_handler();
+  std::fflush(stdout);
+  io::OutputFolder folder(out);
+  folder.create();
   const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
-    WcsphSolver<D, K> solver(lc.config);
+    const auto solver_ptr = build_solver<D, K>(lc.config, &folder);
+    WcsphSolver<D, K>& solver = *solver_ptr;
     std::printf("sphase: %zu fluid particles, %zu wall particles, dt0 = %.4g, sound speed max = %.4g\n",
                 solver.fluid().size(), solver.walls().size(), solver.dt(), solver.max_sound_speed());
+    warn_empty_phases(solver, lc.config);
+    if (overwrite) io::clear_run_outputs(out);  // the previous run's files, now that this one can start
     Runner<D, K> runner(solver, opt);
     return runner.run();
   });
@@ -144,10 +180,20 @@ int run_restart(const std::filesystem::path& file, const std::vector<std::string
     throw Error("checkpoint '" + file.string() + "' holds a " + std::to_string(info.dim) + "-D run, but its stored parameters are " +
                 std::to_string(lc.config.dim) + "-D (damaged file?)");
   if (out.empty()) out = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  io::install_interrupt_handler();
+  io::check_restart_folder(out, file, lc.config);
+  io::OutputFolder folder(out);
+  folder.create();
   const RunResult r = dispatch(lc.config, [&]<int D, class K>() {
-    const auto ck = io::read_checkpoint<D>(file, K::name);
-    WcsphSolver<D, K> solver(lc.config);
+    const auto ck = [&] {
+      try {
+        return io::read_checkpoint<D>(file, K::name);
+      } catch (...) {
+        folder.discard_if_unused();
+        throw;
+      }
+    }();
+    const auto solver_ptr = build_solver<D, K>(lc.config, &folder);
+    WcsphSolver<D, K>& solver = *solver_ptr;
     try {
       solver.restore(ck.state);
     } catch (const Error& e) {
@@ -199,7 +245,9 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
   auto lc = io::load_case(file, sets);
   const SimulationConfig& c = lc.config;
   dispatch(c, [&]<int D, class K>() {
-    WcsphSolver<D, K> s(c);
+    const auto solver_ptr = build_solver<D, K>(c, nullptr);
+    WcsphSolver<D, K>& s = *solver_ptr;
+    warn_empty_phases(s, c);
     std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
     std::vector<std::size_t> count(c.phases.size(), 0);
     for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];
@@ -212,18 +260,94 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
                   c.phases[k].viscosity / c.phases[k].density);
     std::printf("  walls %zu particles (%d layers); start %s\n", s.walls().size(), cases::wall_layer_count(c),
                 c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)");
-    std::printf("  dt0 = %.4g (%s limit), end time %.6g: about %.3g steps\n", s.dt(), step_limit_name(s.step_limit()),
-                c.t_end, c.t_end / s.dt());
+    double steps = c.t_end / s.dt();
+    if (c.max_steps > 0) steps = std::min(steps, static_cast<double>(c.max_steps));
+    std::printf("  dt0 = %.4g (%s limit), end time %.6g: about %.3g steps%s\n", s.dt(), step_limit_name(s.step_limit()),
+                c.t_end, steps, c.max_steps > 0 && steps == static_cast<double>(c.max_steps) ? " (time.max_steps)" : "");
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < probe_steps; ++k) s.step();
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double per_step = el / static_cast<double>(std::max(probe_steps, 1L));
+    const double minutes = per_step * steps / 60;
+    // A run that would take longer than a year is a mistake in the case, not a plan.
+    if (minutes > 60 * 24 * 365)
+      throw Error(lc.source + ": the run would take about " + excerpt(std::to_string(minutes / (60 * 24 * 365)), 12) +
+                  " years (" + std::to_string(static_cast<long long>(std::min(steps, 9e18))) + " steps of " +
+                  std::to_string(per_step) + " s on " + std::to_string(omp_get_max_threads()) +
+                  " threads); reduce time.end or the resolution, or bound the run with time.max_steps");
     std::printf("  %ld probe steps: %.3g s per step on %d threads; the run would take about %.3g min "
                 "(the step size changes as the flow develops)\n",
-                probe_steps, per_step, omp_get_max_threads(), per_step * c.t_end / s.dt() / 60);
+                probe_steps, per_step, omp_get_max_threads(), minutes);
     return 0;
   });
   return 0;
+}
+
+/// A count given on the command line ("--threads 4"), or an Error naming the option.
+long parse_count(const char* option, const std::string& text, long at_least) {
+  long v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || ptr != e || v < at_least)
+    throw Error(std::string(option) + ": expected a whole number >= " + std::to_string(at_least) + ", got '" +
+                excerpt(text, 40) + "'");
+  return v;
+}
+
+const std::vector<std::string> kSubcommands{"run", "check", "cases", "validate", "bench"};
+
+std::string subcommand_list() {
+  std::string out;
+  for (const auto& c : kSubcommands) out += (out.empty() ? "" : ", ") + c;
+  return out;
+}
+
+/// The first word that is not an option must be a subcommand: name it if it is not one.
+void check_subcommand(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--threads") {
+      ++i;
+      continue;
+    }
+    if (!a.empty() && a[0] == '-') continue;
+    if (std::find(kSubcommands.begin(), kSubcommands.end(), a) == kSubcommands.end())
+      throw Error("unknown subcommand '" + excerpt(a, 40) + "'; the subcommands are " + subcommand_list() +
+                  " (see sphase --help)");
+    return;
+  }
+}
+
+/// Prints an error in at most three short lines: a message listing many problems shows the first.
+void print_error(const std::string& message, const char* prefix = "sphase: error: ") {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= message.size()) {
+    const auto nl = message.find('\n', start);
+    const std::string line = message.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    if (!line.empty()) lines.push_back(line);
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  if (lines.empty()) lines.push_back("(no message)");
+  std::size_t total = 0;
+  for (const auto& l : lines) total += l.size() + 16;
+  if (lines.size() <= 2 && total <= 460) {
+    for (const auto& l : lines) std::fprintf(stderr, "%s%s\n", prefix, excerpt(l, 400).c_str());
+    return;
+  }
+  std::fprintf(stderr, "%s%s\n", prefix, excerpt(lines[0], 380).c_str());
+  if (lines.size() > 1)
+    std::fprintf(stderr, "sphase: and %zu more problem%s like it; fix this one first\n", lines.size() - 1,
+                 lines.size() > 2 ? "s" : "");
+}
+
+/// std::filesystem errors carry the library's wording: say which path and the system's reason.
+std::string describe(const std::filesystem::filesystem_error& e) {
+  std::string msg = "cannot use '" + excerpt(e.path1().string(), 100) + "'";
+  if (!e.path2().empty()) msg += " or '" + excerpt(e.path2().string(), 100) + "'";
+  return msg + ": " + e.code().message();
 }
 
 }  // namespace
@@ -231,13 +355,14 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
 int main(int argc, char** argv) {
   CLI::App app{"sphase: multiphase SPH for buoyancy-driven flows (Hu & Adams WCSPH)"};
   app.require_subcommand(1);
-  int threads = 0;
-  app.add_option("--threads", threads, "number of OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  std::string threads_arg;
+  app.add_option("--threads", threads_arg, "number of OpenMP threads (default: all cores)");
 
   std::string case_name = kDefaultCase;
   std::vector<std::string> sets;
   std::string output;
   bool quiet = false;
+  bool overwrite = false;
   std::string restart;
   auto* run = app.add_subcommand("run", "run a case file or a built-in case (default: rayleigh_taylor)");
   run->add_option("case", case_name, "case file or built-in case name");
@@ -245,70 +370,110 @@ int main(int argc, char** argv) {
                   "continue a run from its checkpoint file (e.g. output/<case>/checkpoint.h5); no case is given then");
   run->add_option("--set", sets, "override a case key, e.g. --set time.end=2 (repeatable)");
   run->add_option("--output,-o", output, "output folder (default: output/<case name>)");
+  run->add_flag("--overwrite", overwrite,
+                "the output folder may hold an earlier run's results: delete its files (sphase's names only) first");
   run->add_flag("--quiet,-q", quiet, "no progress report");
-  run->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads_arg, "number of OpenMP threads");
 
   std::string cname;
   std::vector<std::string> csets;
-  long csteps = 10;
+  std::string csteps_arg = "10";
   auto* check = app.add_subcommand("check", "read a case, build its particles, estimate the run time; writes nothing");
   check->add_option("case", cname, "case file or built-in case name")->required();
   check->add_option("--set", csets, "override a case key");
-  check->add_option("--steps", csteps, "timed probe steps for the estimate (default 10)")->check(CLI::NonNegativeNumber);
-  check->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+  check->add_option("--steps", csteps_arg, "timed probe steps for the estimate (default 10)");
+  check->add_option("--threads", threads_arg, "number of OpenMP threads");
 
   app.add_subcommand("cases", "list the built-in cases");
 
   std::string vname;
   bool vlist = false;
+  bool voverwrite = false;
   std::string voutput;
   std::vector<std::string> vsets;
   auto* val = app.add_subcommand("validate", "run a validation case against its reference");
   val->add_option("name", vname, "validation name (see --list)");
   val->add_flag("--list", vlist, "list the validations");
   val->add_option("--output,-o", voutput, "output folder (default: output/validate/<name>)");
+  val->add_flag("--overwrite", voverwrite, "the output folder may hold an earlier run's results: delete them first");
   val->add_option("--set", vsets, "override a case key (e.g. particles.resolution=120)");
-  val->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+  val->add_option("--threads", threads_arg, "number of OpenMP threads");
 
   std::string bname = kDefaultCase;
-  long bsteps = 50;
+  std::string bsteps_arg = "50";
   std::vector<std::string> bsets;
   auto* bench = app.add_subcommand("bench", "measure throughput (particle-steps/s, pairs/s) on a case");
   bench->add_option("case", bname, "case file or built-in case name");
-  bench->add_option("--steps", bsteps, "number of time steps to time")->check(CLI::PositiveNumber);
+  bench->add_option("--steps", bsteps_arg, "number of time steps to time");
   bench->add_option("--set", bsets, "override a case key");
-  bench->add_option("--threads", threads, "number of OpenMP threads")->check(CLI::PositiveNumber);
+  bench->add_option("--threads", threads_arg, "number of OpenMP threads");
 
-  CLI11_PARSE(app, argc, argv);
-  if (threads > 0) omp_set_num_threads(threads);
   try {
+    check_subcommand(argc, argv);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::RequiredError& e) {
+      if (app.get_subcommands().empty())
+        throw Error("a subcommand is required: one of " + subcommand_list() + " (see sphase --help)");
+      throw Error(excerpt(e.what(), 200) + " (see sphase --help)");
+    } catch (const CLI::ParseError& e) {
+      throw Error(excerpt(e.what(), 200) + " (see sphase --help)");
+    }
+    if (!threads_arg.empty()) {
+      long threads = parse_count("--threads", threads_arg, 1);
+      const int cores = io::available_cores();
+      if (threads > cores) {
+        std::fprintf(stderr, "sphase: warning: --threads %ld is more than the %d cores this process may use; using %d\n",
+                     threads, cores, cores);
+        threads = cores;
+      }
+      omp_set_num_threads(static_cast<int>(threads));
+    }
+    io::install_interrupt_handler();
     if (run->parsed() && !restart.empty()) {
       if (run->count("case") > 0)
         throw Error("give either a case or --restart CHECKPOINT, not both (the case of a restart is stored in the checkpoint)");
+      if (overwrite)
+        throw Error("--overwrite cannot be combined with --restart: a restart continues the folder of its checkpoint");
       return run_restart(restart, sets, output, quiet);
     }
-    if (run->parsed()) return run_case(case_name, sets, output, quiet);
-    if (check->parsed()) return check_case(cname, csets, csteps);
+    if (run->parsed()) return run_case(case_name, sets, output, quiet, overwrite);
+    if (check->parsed()) return check_case(cname, csets, parse_count("--steps", csteps_arg, 0));
     if (app.got_subcommand("cases")) return list_cases();
     if (val->parsed()) {
       if (vlist || vname.empty()) return validation::list();
-      return validation::run(vname, voutput.empty() ? std::filesystem::path("output/validate") / vname
-                                                   : std::filesystem::path(voutput), vsets);
+      const std::filesystem::path vout =
+          voutput.empty() ? std::filesystem::path("output/validate") / vname : std::filesystem::path(voutput);
+      io::check_new_run_folder(vout, voverwrite);
+      if (voverwrite) io::clear_run_outputs(vout);
+      return validation::run(vname, vout, vsets);
     }
-    if (bench->parsed()) return bench_case(bname, bsets, bsteps);
+    if (bench->parsed()) return bench_case(bname, bsets, parse_count("--steps", bsteps_arg, 1));
+  } catch (const InterruptedError& e) {
+    std::fprintf(stderr, "\nsphase: %s\n", e.what());
+    return io::interrupt_exit_status();
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "\nsphase: error: %s\nsphase: the last state is in unstable_state.vtp in the output folder\n", e.what());
     return 3;
   } catch (const Error& e) {
-    std::fprintf(stderr, "sphase: error: %s\n", e.what());
+    print_error(e.what());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "sphase: error: out of memory: the case needs more memory than this machine gives the "
                          "process; reduce particles.resolution (a run takes about 1 kB per fluid particle in 2-D "
                          "and 1.5 kB in 3-D, wall particles and neighbour lists included)\n");
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    print_error(describe(e));
+    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sphase: error: %s\n", e.what());
+    print_error(std::string("internal error: ") + e.what());
     return 2;
   }
   return 0;

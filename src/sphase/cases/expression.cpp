@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 
 namespace sphase::cases {
 
@@ -158,14 +159,14 @@ class Parser {
   static constexpr int kMaxDepth = 200;
 
   [[noreturn]] void fail(const std::string& why) const {
-    throw Error("expression '" + std::string(s_) + "': " + why);
+    throw Error("expression '" + excerpt(s_) + "': " + why);
   }
   static std::string col(std::size_t p) { return std::to_string(p + 1); }
 
   // 'text' (built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string).
   static std::string quoted(std::string_view text) {
     std::string out(1, '\'');
-    out.append(text);
+    out.append(excerpt(text, 40));
     out.push_back('\'');
     return out;
   }
@@ -398,7 +399,7 @@ Expression Expression::parse(std::string_view text, std::vector<std::string> var
     double dummy = 0;
     if (v.empty() || !is_name_start(v[0]) || !std::all_of(v.begin(), v.end(), is_name_char) ||
         find_function(v) || find_constant(v, dummy))
-      throw Error("expression '" + std::string(text) + "': invalid variable name '" + v + "' (internal error)");
+      throw Error("expression '" + excerpt(text) + "': invalid variable name '" + v + "' (internal error)");
   }
   Expression e;
   e.text_ = std::string(text);
@@ -413,7 +414,7 @@ Expression Expression::parse(std::string_view text, std::vector<std::string> var
       --depth;
   }
   if (deepest > max_stack)
-    throw Error("expression '" + e.text_ + "': the expression is too complex (it needs an evaluation stack of " +
+    throw Error("expression '" + excerpt(e.text_) + "': the expression is too complex (it needs an evaluation stack of " +
                 std::to_string(deepest) + ", at most " + std::to_string(max_stack) + "); split or simplify it");
   return e;
 }
@@ -424,7 +425,7 @@ bool Expression::is_constant() const noexcept {
 
 double Expression::operator()(std::span<const double> values) const {
   if (values.size() != variables_.size())
-    throw Error("expression '" + text_ + "' needs " + std::to_string(variables_.size()) + " values, got " +
+    throw Error("expression '" + excerpt(text_) + "' needs " + std::to_string(variables_.size()) + " values, got " +
                 std::to_string(values.size()) + " (internal error)");
   double stack[max_stack];
   std::size_t sp = 0;

@@ -5,6 +5,7 @@
 
 #include "sphase/cases/expression.hpp"
 #include "sphase/core/error.hpp"
+#include "sphase/io/interrupt.hpp"
 
 namespace sphase::cases {
 
@@ -53,11 +54,15 @@ struct CompiledRegion {
   }
 };
 
+// Visits every point; a Ctrl-C or SIGTERM stops the visit within a few milliseconds.
 template <int D>
 void for_each_lattice_point(const std::array<long, D>& lo, const std::array<long, D>& hi,
                             const std::function<void(const std::array<long, D>&)>& f) {
   std::array<long, D> i = lo;
+  std::uint32_t visited = 0;
   while (true) {
+    if ((++visited & 0xffffu) == 0 && io::interrupt_requested())
+      throw InterruptedError("interrupted while building the particles; nothing was written");
     f(i);
     int d = 0;
     while (d < D) {
@@ -109,6 +114,24 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
   return out;
 }
 
+template <int D>
+std::size_t count_fluid(const SimulationConfig& cfg) {
+  const auto n = lattice_counts<D>(cfg);
+  std::vector<CompiledRegion<D>> regions;
+  for (const auto& r : cfg.regions) regions.emplace_back(r);
+  std::size_t count = 0;
+  for_each_lattice_point<D>(std::array<long, D>{}, n, [&](const std::array<long, D>& i) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
+    for (const auto& r : regions)
+      if (r.contains(x)) {
+        ++count;
+        return;
+      }
+  });
+  return count;
+}
+
 // Layer k (k = 0, 1, ...) lies (k + ½) dx outside the wall surface, so it is within the support 2h
 // of a fluid particle inside the domain only if (k + ½) dx < 2h: ceil(2h/dx − ½) layers.
 int wall_layer_count(const SimulationConfig& cfg) {
@@ -146,6 +169,7 @@ WallLattice<D> fill_walls(const SimulationConfig& cfg) {
 #define SPHASE_INSTANTIATE(D)                                                        \
   template std::array<long, D> lattice_counts<D>(const SimulationConfig&);           \
   template FluidLattice<D> fill_fluid<D>(const SimulationConfig&);                   \
+  template std::size_t count_fluid<D>(const SimulationConfig&);                      \
   template WallLattice<D> fill_walls<D>(const SimulationConfig&);
 SPHASE_INSTANTIATE(2)
 SPHASE_INSTANTIATE(3)

@@ -27,8 +27,13 @@ template <int D>
 std::array<long, D> lattice_counts(const SimulationConfig& cfg);
 
 /// Lattice points lo + (i + ½) dx inside the domain that lie in some region, with their phase.
+/// Ctrl-C or SIGTERM during the fill throws InterruptedError.
 template <int D>
 FluidLattice<D> fill_fluid(const SimulationConfig& cfg);
+
+/// Number of lattice points fill_fluid keeps, counted without allocating (for a memory estimate).
+template <int D>
+std::size_t count_fluid(const SimulationConfig& cfg);
 
 /// Number of wall layers: enough to cover the kernel support of any fluid particle inside the
 /// domain, ceil(2h/dx − ½) (the first layer lies ½ dx outside the wall surface).

@@ -11,6 +11,11 @@ struct Error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Ctrl-C or SIGTERM arrived before the run started (during the particle build).
+struct InterruptedError : Error {
+  using Error::Error;
+};
+
 /// The run became unstable (NaN, density or velocity blow-up, time-step collapse).
 struct InstabilityError : Error {
   using Error::Error;

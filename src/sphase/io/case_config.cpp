@@ -3,10 +3,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <system_error>
 
 #include "sphase/cases/expression.hpp"
+#include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 #include "sphase/io/particle_output.hpp"
+#include "sphase/io/system_limits.hpp"
 
 namespace sphase::io {
 
@@ -21,7 +25,36 @@ BoundaryKind boundary_kind(const std::string& s) {
   return BoundaryKind::Open;
 }
 
-RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& phase_index, bool is_part) {
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Horizontal coordinates of the lattice columns (x, and y in 3-D), where surfaces are evaluated.
+struct LatticeColumns {
+  std::vector<double> x, y;
+};
+
+/// A surface f(x) or f(x, y) must be finite at every lattice column, or the region is undefined there.
+void check_finite_surface(Table& t, const std::string& text, int dim, const LatticeColumns& cols) {
+  std::vector<std::string> vars{"x"};
+  if (dim == 3) vars.push_back("y");
+  const auto f = cases::Expression::parse(text, vars);
+  const std::size_t ny = dim == 3 ? cols.y.size() : 1;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (double x : cols.x) {
+      std::array<double, 2> at{x, dim == 3 ? cols.y[j] : 0.0};
+      const double v = f(std::span<const double>(at.data(), static_cast<std::size_t>(dim - 1)));
+      if (!std::isfinite(v))
+        t.fail("height", "expression '" + excerpt(text) + "' is not finite (" + (std::isnan(v) ? "nan" : "inf") +
+                             ") at the lattice point x = " + num(at[0]) + (dim == 3 ? ", y = " + num(at[1]) : "") +
+                             "; the surface must be defined over the whole domain");
+    }
+}
+
+RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& phase_index, bool is_part,
+                         const LatticeColumns& cols) {
   RegionConfig r;
   if (!is_part) {
     std::vector<std::string> names;
@@ -51,12 +84,181 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
     } catch (const Error& e) {
       t.fail("height", e.what());
     }
+    check_finite_surface(t, r.height, dim, cols);
   } else {
     r.shape = RegionConfig::Shape::Union;
-    for (Table part : t.array_of_tables("part")) r.parts.push_back(read_region(part, dim, phase_index, true));
+    for (Table part : t.array_of_tables("part")) r.parts.push_back(read_region(part, dim, phase_index, true, cols));
     if (r.parts.empty()) t.fail("part", "a union needs at least one [[region.part]] table");
   }
   return r;
+}
+
+// ---------------------------------------------------------------- checks of derived quantities
+// Inputs that parse and are in range can still make the run impossible: quantities derived from
+// them that overflow in the physics, a run that cannot end, or a case larger than the memory.
+// Each check names the input key at fault.
+
+struct LatticeSize {
+  std::array<long, 3> n{1, 1, 1};
+  double points = 1;
+};
+
+std::string particles_key(bool has_spacing) { return has_spacing ? "spacing" : "resolution"; }
+
+LatticeSize lattice_size(const SimulationConfig& c, Table& part, bool has_spacing) {
+  LatticeSize l;
+  for (int d = 0; d < c.dim; ++d) {
+    l.n[static_cast<std::size_t>(d)] = std::lround((c.domain_max[d] - c.domain_min[d]) / c.dx);
+    l.points *= static_cast<double>(l.n[static_cast<std::size_t>(d)]);
+  }
+  // Particle indices are 32-bit.
+  if (!(l.points < 4.0e9))
+    part.fail(particles_key(has_spacing), "gives " + num(l.points) + " lattice points (dx = " + num(c.dx) +
+                                              "); sphase indexes at most 4e9 particles");
+  return l;
+}
+
+constexpr double kLargest = 1e100;   // magnitudes whose products (ρ², p V², μ u / r) stay finite
+constexpr double kSmallest = 1e-100;
+
+void check_magnitudes(const SimulationConfig& c, Table& root, Table& dom, Table& eos, std::vector<Table>& phases,
+                      std::optional<Table>& body_force) {
+  (void)root;
+  const std::string beyond = " where the solver's products of pressures, densities and speeds overflow; "
+                             "choose units in which the values are moderate";
+  for (int d = 0; d < c.dim; ++d) {
+    if (std::abs(c.domain_min[d]) > kLargest) dom.fail("min", "coordinates beyond 1e100 m," + beyond);
+    if (std::abs(c.domain_max[d]) > kLargest) dom.fail("max", "coordinates beyond 1e100 m," + beyond);
+  }
+  for (std::size_t k = 0; k < c.phases.size(); ++k) {
+    const PhaseConfig& p = c.phases[k];
+    if (p.density > kLargest || p.density < kSmallest)
+      phases[k].fail("density", num(p.density) + " kg/m^3 is outside [1e-100, 1e100]," + beyond);
+    const char* vkey = phases[k].has("kinematic_viscosity") ? "kinematic_viscosity" : "viscosity";
+    if (p.viscosity > kLargest || p.viscosity / p.density > kLargest)
+      phases[k].fail(vkey, "gives the dynamic viscosity " + num(p.viscosity) + " Pa s and kinematic viscosity " +
+                               num(p.viscosity / p.density) + " m^2/s; beyond 1e100," + beyond);
+    if (p.gamma > 1000) phases[k].fail("gamma", num(p.gamma) + " is above 1000, where (rho/rho0)^gamma overflows");
+  }
+  if (c.sound_speed > kLargest) eos.fail("sound_speed", num(c.sound_speed) + " m/s is beyond 1e100," + beyond);
+  if (c.background_pressure > kLargest)
+    eos.fail("background_pressure", num(c.background_pressure) + " Pa is beyond 1e100," + beyond);
+  const PhaseConfig& ref = c.phases[static_cast<std::size_t>(c.reference_phase)];
+  const double p0 = ref.density * c.sound_speed * c.sound_speed / ref.gamma;
+  if (!(p0 <= kLargest)) {
+    const std::string msg = "gives the reference pressure p0 = rho0 c^2 / gamma = " + num(p0) + " Pa (rho0 = " +
+                            num(ref.density) + " of phase '" + excerpt(ref.name) + "', c = " + num(c.sound_speed) +
+                            " m/s), beyond 1e100 Pa," + beyond;
+    if (ref.density > c.sound_speed * c.sound_speed)
+      phases[static_cast<std::size_t>(c.reference_phase)].fail("density", msg);
+    eos.fail("sound_speed", msg);
+  }
+  for (std::size_t k = 0; k < c.phases.size(); ++k) {
+    const double ck = std::sqrt(c.phases[k].gamma * p0 / c.phases[k].density);
+    if (!(ck <= kLargest))
+      phases[k].fail("density", "gives phase '" + excerpt(c.phases[k].name) + "' the sound speed sqrt(gamma p0 / rho0) = " +
+                                    num(ck) + " m/s (p0 = " + num(p0) + " Pa), beyond 1e100 m/s," + beyond);
+  }
+  if (body_force)
+    for (int d = 0; d < c.dim; ++d)
+      if (std::abs(c.gravity[d]) > kLargest)
+        body_force->fail("gravity", "components beyond 1e100 m/s^2," + beyond);
+}
+
+/// Runs whose intervals or length make them impossible to finish.
+void check_run_length(const SimulationConfig& c, Table& time, std::optional<Table>& out, Table& part,
+                      std::vector<Table>& phases, std::optional<Table>& body_force, bool has_spacing) {
+  (void)part;
+  (void)has_spacing;
+  (void)body_force;
+  const PhaseConfig& ref = c.phases[static_cast<std::size_t>(c.reference_phase)];
+  const double p0 = ref.density * c.sound_speed * c.sound_speed / ref.gamma;
+  const double h = c.h_over_dx * c.dx;
+  double c_max = 0, nu_max = 0;
+  std::size_t kc = 0, kn = 0;
+  for (std::size_t k = 0; k < c.phases.size(); ++k) {
+    const double ck = std::sqrt(c.phases[k].gamma * p0 / c.phases[k].density);
+    const double nu = c.phases[k].viscosity / c.phases[k].density;
+    if (ck > c_max) { c_max = ck; kc = k; }
+    if (nu > nu_max) { nu_max = nu; kn = k; }
+  }
+  // The first time step as the solver computes it at rest (the body force may differ a little
+  // with a hydrostatic start, which is all these estimates need).
+  double dt0 = c.cfl * h / c_max;
+  std::string limit = "acoustic limit cfl h / c, set by " +
+                      (static_cast<int>(kc) == c.reference_phase ? std::string("eos.sound_speed")
+                                                                 : phases[kc].path() + ".density");
+  if (nu_max > 0 && c.viscous_factor * h * h / nu_max < dt0) {
+    dt0 = c.viscous_factor * h * h / nu_max;
+    limit = "viscous limit h^2 / nu, set by " + phases[kn].path() + "." +
+            (phases[kn].has("kinematic_viscosity") ? "kinematic_viscosity" : "viscosity");
+  }
+  double g = 0;
+  for (int d = 0; d < c.dim; ++d) g += c.gravity[d] * c.gravity[d];
+  g = std::sqrt(g);
+  if (g > 0 && c.force_factor * std::sqrt(h / g) < dt0) {
+    dt0 = c.force_factor * std::sqrt(h / g);
+    limit = "body-force limit sqrt(h / g), set by body_force.gravity";
+  }
+  if (c.dt_max > 0 && c.dt_max < dt0) {
+    dt0 = c.dt_max;
+    limit = "time.max_dt";
+  }
+  if (!(dt0 > 0) || !std::isfinite(dt0))
+    time.fail("end", "the first time step dt0 is " + num(dt0) + " s (" + limit + "): the run cannot advance");
+
+  // An interval far below the time step cuts every step to it: refused unless it gives few outputs.
+  auto check_interval = [&](const char* key, double interval) {
+    if (interval <= 0) return;
+    const double outputs = c.t_end / interval;
+    if (interval < 0.01 * dt0 && outputs > 1000) {
+      const std::string msg = num(interval) + " s is below 1/100 of the first time step dt0 = " + num(dt0) +
+                              " s: every step would be cut to it (" + num(outputs) +
+                              " outputs up to time.end); use at least " + num(0.01 * dt0) + " s";
+      if (out && out->has(key)) out->fail(key, msg);
+      time.fail("end", std::string("gives the default output.") + key + " = time.end / 50 = " + msg);
+    }
+  };
+  check_interval("interval", c.output_interval);
+  check_interval("diagnostics_interval", c.diagnostics_interval);
+
+  constexpr double kMaxSteps = 1e9;
+  double steps = c.t_end / dt0 + c.t_end / c.output_interval +
+                 (c.diagnostics_interval > 0 ? c.t_end / c.diagnostics_interval : 0);
+  if (c.max_steps > 0) steps = std::min(steps, static_cast<double>(c.max_steps));
+  if (!(steps <= kMaxSteps))
+    time.fail("end", num(c.t_end) + " s needs about " + num(steps) + " time steps of dt0 = " + num(dt0) + " s (" +
+                         limit + "), more than 1e9: the run would not end; reduce time.end, or bound the run with "
+                         "time.max_steps");
+}
+
+/// A case larger than the memory this process may allocate is refused before anything is built.
+void check_memory(const SimulationConfig& c, const LatticeSize& lattice, Table& part, bool has_spacing) {
+  const MemoryLimit lim = memory_limit();
+  if (lim.source.empty()) return;
+  // Measured on the built-in cases: about 1 kB per particle in 2-D and 1.5 kB in 3-D (fields,
+  // neighbour lists, cell lists), wall particles included.
+  const double per_particle = c.dim == 2 ? 1000 : 1500;
+  const double layers = cases::wall_layer_count(c);
+  double with_walls = 1;
+  for (int d = 0; d < c.dim; ++d) {
+    double n = static_cast<double>(lattice.n[static_cast<std::size_t>(d)]);
+    for (int side = 0; side < 2; ++side) {
+      const BoundaryKind k = c.boundary[d][side];
+      if (k == BoundaryKind::NoSlip || k == BoundaryKind::FreeSlip) n += layers;
+    }
+    with_walls *= n;
+  }
+  const double walls = with_walls - lattice.points;
+  if ((lattice.points + walls) * per_particle <= lim.bytes) return;
+  // The bound (every lattice point filled) does not fit: count the fluid (no allocation).
+  const double fluid = static_cast<double>(c.dim == 2 ? cases::count_fluid<2>(c) : cases::count_fluid<3>(c));
+  const double need = (fluid + walls) * per_particle;
+  if (need <= lim.bytes) return;
+  part.fail(particles_key(has_spacing), "the case needs about " + num(need / 1e9) + " GB (" + num(fluid) + " fluid and " +
+                                            num(walls) + " wall particles at about " + num(per_particle / 1000) +
+                                            " kB each), but this process can allocate about " + num(lim.bytes / 1e9) +
+                                            " GB (" + lim.source + "); use fewer particles");
 }
 
 }  // namespace
@@ -65,6 +267,16 @@ SimulationConfig read_case(CaseDocument& doc) {
   SimulationConfig c;
   Table root = doc.root();
   c.name = root.string("name", std::string("case"));
+  {
+    // The name is the default output folder output/<name>: one plain folder name.
+    bool plain = !c.name.empty() && c.name.size() <= 64 && c.name.front() != '.' && c.name.front() != '-';
+    for (char ch : c.name)
+      plain = plain && ((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                        ch == '_' || ch == '-' || ch == '.');
+    if (!plain)
+      root.fail("name", "must be 1 to 64 letters, digits, '_', '-' or '.', not starting with '.' or '-' (it names "
+                        "the default output folder output/<name>); got \"" + excerpt(c.name) + "\"");
+  }
   (void)root.string("description", std::string(""));
   c.dim = static_cast<int>(root.integer("dimension", {}, Range::between(2, 3)));
   const auto n = static_cast<std::size_t>(c.dim);
@@ -112,7 +324,8 @@ SimulationConfig read_case(CaseDocument& doc) {
 
   // Phases, in file order.
   std::map<std::string, int> phase_index;
-  for (Table ph : root.array_of_tables("phase")) {
+  std::vector<Table> phase_tables = root.array_of_tables("phase");
+  for (Table ph : phase_tables) {
     PhaseConfig p;
     p.name = ph.string("name");
     if (phase_index.count(p.name)) ph.fail("name", "phase '" + p.name + "' is defined twice");
@@ -140,7 +353,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.background_pressure = eos.real("background_pressure", 0.0, Range::non_negative());
 
   // Body force.
-  if (auto bf = root.optional_table("body_force")) {
+  std::optional<Table> body_force = root.optional_table("body_force");
+  if (auto& bf = body_force) {
     c.gravity = bf->reals("gravity", n, std::vector<double>(n, 0.0));
     c.gravity_ramp_time = bf->real("ramp_time", 0.0, Range::non_negative());
     const std::string start = bf->choice("initial_pressure", {"auto", "uniform", "hydrostatic"}, "auto");
@@ -158,7 +372,12 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   // Regions.
-  for (Table r : root.array_of_tables("region")) c.regions.push_back(read_region(r, c.dim, phase_index, false));
+  const auto lattice = lattice_size(c, part, has_spacing);
+  LatticeColumns cols;
+  for (long i = 0; i < lattice.n[0]; ++i) cols.x.push_back(c.domain_min[0] + (static_cast<double>(i) + 0.5) * c.dx);
+  if (c.dim == 3)
+    for (long j = 0; j < lattice.n[1]; ++j) cols.y.push_back(c.domain_min[1] + (static_cast<double>(j) + 0.5) * c.dx);
+  for (Table r : root.array_of_tables("region")) c.regions.push_back(read_region(r, c.dim, phase_index, false, cols));
   if (c.regions.empty()) root.fail("region", "at least one [[region]] table is required to place fluid");
 
   // Time.
@@ -173,7 +392,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.damping_rate = time.real("damping_rate", 0.0, Range::non_negative());
 
   // Output.
-  if (auto out = root.optional_table("output")) {
+  std::optional<Table> out = root.optional_table("output");
+  if (out) {
     c.output_interval = out->real("interval", c.t_end / 50, Range::positive());
     c.output_fields = out->strings("fields", c.output_fields, fluid_output_field_names());
     c.diagnostics_interval = out->real("diagnostics_interval", 0.0, Range::non_negative());
@@ -191,6 +411,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   doc.check_all_used();
+  check_magnitudes(c, root, dom, eos, phase_tables, body_force);
+  check_run_length(c, time, out, part, phase_tables, body_force, has_spacing);
+  check_memory(c, lattice, part, has_spacing);
   return c;
 }
 
@@ -210,12 +433,20 @@ std::filesystem::path builtin_cases_dir() {
 }
 
 std::filesystem::path resolve_case(const std::string& name) {
-  std::filesystem::path p(name);
-  if (std::filesystem::is_regular_file(p)) return p;
-  std::filesystem::path b = builtin_cases_dir() / name;
+  namespace fs = std::filesystem;
+  if (name.empty()) throw Error("the case name is empty; give a case file or a built-in case (see 'sphase cases')");
+  const fs::path p(name);
+  std::error_code ec;
+  const auto st = fs::status(p, ec);
+  if (fs::is_regular_file(st)) return p;
+  if (fs::is_directory(st)) throw Error("'" + excerpt(name, 100) + "' is a folder; give the path of a .toml case file");
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw Error("case file '" + excerpt(name, 100) + "': " + ec.message());
+  if (fs::exists(st)) throw Error("case file '" + excerpt(name, 100) + "' is not a regular file");
+  fs::path b = builtin_cases_dir() / name;
   if (b.extension() != ".toml") b += ".toml";
-  if (std::filesystem::is_regular_file(b)) return b;
-  throw Error("no case file '" + name + "' and no built-in case of that name (see 'sphase cases')");
+  if (fs::is_regular_file(b, ec)) return b;
+  throw Error("no case file '" + excerpt(name, 100) + "' and no built-in case of that name (see 'sphase cases')");
 }
 
 }  // namespace sphase::io

@@ -71,7 +71,7 @@ bool is_bare_key(std::string_view k) {
 }
 
 /// A string in double quotes with escapes, shortened if very long (for messages).
-std::string quote(std::string_view s, std::size_t max_len = 80) {
+std::string quote(std::string_view s, std::size_t max_len = 60) {
   std::string out = "\"";
   std::size_t n = 0;
   for (char c : s) {
@@ -100,7 +100,8 @@ std::string quote(std::string_view s, std::size_t max_len = 80) {
 }
 
 std::string key_display(std::string_view k) {
-  return is_bare_key(k) ? std::string(k) : quote(k, 1000);
+  if (k.size() > 60) return quote(k, 60);  // a 100 kB key is quoted by its start
+  return is_bare_key(k) ? std::string(k) : quote(k, 60);
 }
 
 std::string join(std::string_view path, std::string_view key) {
@@ -118,7 +119,7 @@ std::string join_list(const std::vector<std::string>& items, bool quoted) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i) out += ", ";
-    out += quoted ? quote(items[i], 1000) : items[i];
+    out += quoted ? quote(items[i], 60) : items[i];
   }
   return out;
 }
@@ -255,9 +256,32 @@ std::string without_indices(std::string_view path) {
   return out;
 }
 
+/// A key present in the table that the program has not asked for and that is within a small
+/// edit distance of `wanted` (the misspelling of a required key), with its location.
+std::optional<std::string> misspelling_of(const TableEntry& e, std::string_view wanted, bool tables) {
+  std::vector<std::string> unknown;
+  for (auto&& [k, v] : *e.node) {
+    if (v.is_table() != tables && !(tables && v.is_array_of_tables())) continue;
+    if (std::find(e.allowed.begin(), e.allowed.end(), k.str()) != e.allowed.end()) continue;
+    unknown.emplace_back(k.str());
+  }
+  const std::vector<std::string> target{std::string(wanted)};
+  for (const auto& u : unknown)
+    if (closest(u, target)) {
+      std::string where;
+      if (auto it = e.node->find(u); it != e.node->end() && has_line(it->first.source()))
+        where = " (line " + std::to_string(it->first.source().begin.line) + ")";
+      return join(e.path, u) + "'" + where;
+    }
+  return std::nullopt;
+}
+
 [[noreturn]] void missing_key(const DocumentState& s, const TableEntry& e, std::string_view key,
                               const std::string& what) {
   const std::string where = table_where(s, e);
+  if (auto typo = misspelling_of(e, key, false))
+    throw Error(where + ": missing required key '" + join(e.path, key) + "' (" + what + "); the unknown key '" +
+                *typo + " is probably meant: did you mean '" + key_display(key) + "'?");
   std::string add = e.path.empty() ? "at the top level, before any [table] header" : "to " + label(e.path);
   throw Error(where + ": missing required key '" + join(e.path, key) + "' (" + what + "); add '" +
               key_display(key) + " = ...' " + add);
@@ -973,6 +997,9 @@ Table Table::table(std::string_view key) {
   const TableEntry& e = s.tables[id_];
   const std::string full = join(e.path, key);
   const std::string header = without_indices(full);
+  if (auto typo = misspelling_of(e, key, true))
+    throw Error(table_where(s, e) + ": missing required table [" + full + "]; the unknown table '" + *typo +
+                " is probably meant: did you mean [" + header + "]?");
   throw Error(table_where(s, e) + ": missing required table [" + full + "]; add a [" + header + "] section" +
               (header != full ? " below the [[...]] entry it belongs to" : " to the case file"));
 }

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 #include "sphase/io/atomic_file.hpp"
 
 namespace sphase::io {
@@ -43,7 +44,7 @@ double parse_field(std::string_view field, const std::filesystem::path& file, st
   const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
   SPHASE_REQUIRE(ec == std::errc() && ptr == field.data() + field.size() && !field.empty(),
                  "'" << file.string() << "' line " << line_number << ": cannot parse number '"
-                     << field << "'");
+                     << excerpt(field, 40) << "' (damaged file?)");
   return value;
 }
 
@@ -55,8 +56,8 @@ CsvLog::CsvLog(std::filesystem::path file, std::vector<std::string> columns)
   SPHASE_REQUIRE(!columns_.empty(), "CsvLog '" << file_.string() << "': needs at least one column");
   for (const std::string& name : columns_) {
     SPHASE_REQUIRE(!name.empty() && name.find_first_of(",\"\n\r") == std::string::npos,
-                   "CsvLog '" << file_.string() << "': invalid column name '" << name
-                              << "' (must be non-empty, without commas, quotes or newlines)");
+                   "'" << file_.string() << "': invalid column name '" << excerpt(name, 40)
+                              << "' (damaged file? column names must be non-empty, without commas, quotes or newlines)");
   }
 }
 

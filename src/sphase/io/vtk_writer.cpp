@@ -23,6 +23,7 @@
 #include <system_error>
 
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 #include "sphase/io/atomic_file.hpp"
 
 namespace sphase::io {
@@ -193,7 +194,7 @@ double parse_double(const std::string& text, const std::filesystem::path& file) 
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   SPHASE_REQUIRE(ec == std::errc() && ptr == end,
-                 "'" << file.string() << "': cannot parse time value '" << text << "'");
+                 "'" << file.string() << "': cannot parse time value '" << excerpt(text, 40) << "'");
   return value;
 }
 

@@ -1,0 +1,21 @@
+#pragma once
+// What the machine offers this process: memory it may still allocate and cores it may use,
+// for refusing a case before it is built and for capping --threads.
+#include <cstdint>
+#include <string>
+
+namespace sphase::io {
+
+struct MemoryLimit {
+  double bytes = 0;    // memory this process may still allocate [bytes]; 0 when unknown
+  std::string source;  // what sets it: "available memory", "the cgroup memory limit", "ulimit -v"
+};
+
+/// The smallest of MemAvailable (/proc/meminfo), the cgroup memory limit less its usage, and
+/// the address-space limit (ulimit -v) less the process's current size.
+MemoryLimit memory_limit();
+
+/// Cores this process may run on (its CPU affinity), at least 1.
+int available_cores();
+
+}  // namespace sphase::io
