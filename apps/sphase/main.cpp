@@ -436,6 +436,9 @@ int main(int argc, char** argv) {
       omp_set_num_threads(static_cast<int>(threads));
     }
     io::install_interrupt_handler();
+    if ((run->parsed() && run->count("--output") > 0 && output.empty()) ||
+        (val->parsed() && val->count("--output") > 0 && voutput.empty()))
+      throw Error("--output: the folder name is empty");
     if (run->parsed() && !restart.empty()) {
       if (run->count("case") > 0)
         throw Error("give either a case or --restart CHECKPOINT, not both (the case of a restart is stored in the checkpoint)");

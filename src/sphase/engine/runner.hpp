@@ -139,6 +139,9 @@ class Runner {
         diag_->flush();
       }
       throw;
+    } catch (const Error& e) {  // an output could not be written (full disk, ...): keep the state if possible
+      progress.finish();
+      throw Error(std::string(e.what()) + keep_state_after_failure());
     }
     progress.finish();
     write_checkpoint();
@@ -204,6 +207,20 @@ class Runner {
       diag_->flush();
     } else {
       diag_.emplace(csv_file, cols);
+    }
+  }
+
+  /// After a failed write: a checkpoint of the current state if one can still be written.
+  std::string keep_state_after_failure() {
+    if (!opt_.write_files) return "";
+    try {
+      write_checkpoint();
+      return "; the state at t = " + std::to_string(s_.time()) + " is in checkpoint.h5";
+    } catch (const Error&) {
+      std::error_code ec;
+      return std::filesystem::exists(opt_.output_dir / "checkpoint.h5", ec)
+                 ? "; no new checkpoint could be written, the last one is kept"
+                 : "; no checkpoint could be written";
     }
   }
 

@@ -46,13 +46,19 @@ void write_file_atomic(const std::filesystem::path& path,
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     SPHASE_REQUIRE(out.is_open(), "cannot open '" << tmp.string() << "' for writing (target '"
                                                   << path.string() << "'): " << std::strerror(errno));
+    // The stream keeps no reason for a failure: errno, set by the write(2) that failed, has it
+    // ("No space left on device", "File too large", "Disk quota exceeded").
+    errno = 0;
     writer(out);
     out.flush();
-    SPHASE_REQUIRE(out.good(), "error while writing '" << path.string() << "' (temporary '"
-                                                       << tmp.string() << "')");
+    const int write_errno = errno;
+    SPHASE_REQUIRE(out.good(), "cannot write '" << path.string() << "': "
+                                   << (write_errno ? std::strerror(write_errno) : "write error"));
+    errno = 0;
     out.close();
-    SPHASE_REQUIRE(!out.fail(), "error while closing '" << path.string() << "' (temporary '"
-                                                        << tmp.string() << "')");
+    const int close_errno = errno;
+    SPHASE_REQUIRE(!out.fail(), "cannot write '" << path.string() << "' (on closing): "
+                                    << (close_errno ? std::strerror(close_errno) : "write error"));
   } catch (...) {
     remove_quietly(tmp);
     throw;

@@ -301,6 +301,11 @@ SimulationConfig read_case(CaseDocument& doc) {
   // Discretisation.
   Table part = root.table("particles");
   const bool has_spacing = part.has("spacing"), has_res = part.has("resolution");
+  if (!has_spacing && !has_res)
+    for (const char* k : {"resolution", "spacing"})
+      if (auto typo = part.unknown_key_like(k))
+        part.fail(k, "give exactly one of 'spacing' or 'resolution'; the unknown key '" + *typo +
+                         " is probably meant: did you mean '" + k + "'?");
   if (has_spacing == has_res)
     part.fail(has_spacing ? "resolution" : "spacing",
               "give exactly one of 'spacing' (particle spacing, m) or 'resolution' (particles along x)");

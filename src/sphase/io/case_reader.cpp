@@ -262,18 +262,22 @@ std::optional<std::string> misspelling_of(const TableEntry& e, std::string_view 
   std::vector<std::string> unknown;
   for (auto&& [k, v] : *e.node) {
     if (v.is_table() != tables && !(tables && v.is_array_of_tables())) continue;
-    if (std::find(e.allowed.begin(), e.allowed.end(), k.str()) != e.allowed.end()) continue;
+    if (k.str() == wanted || std::find(e.allowed.begin(), e.allowed.end(), k.str()) != e.allowed.end()) continue;
     unknown.emplace_back(k.str());
   }
   const std::vector<std::string> target{std::string(wanted)};
+  std::optional<std::string> best;
+  std::size_t best_d = 0;
   for (const auto& u : unknown)
-    if (closest(u, target)) {
-      std::string where;
-      if (auto it = e.node->find(u); it != e.node->end() && has_line(it->first.source()))
-        where = " (line " + std::to_string(it->first.source().begin.line) + ")";
-      return join(e.path, u) + "'" + where;
+    if (closest(u, target) && (!best || edit_distance(u, wanted) < best_d)) {
+      best = u;
+      best_d = edit_distance(u, wanted);
     }
-  return std::nullopt;
+  if (!best) return std::nullopt;
+  std::string where;
+  if (auto it = e.node->find(*best); it != e.node->end() && has_line(it->first.source()))
+    where = " (line " + std::to_string(it->first.source().begin.line) + ")";
+  return join(e.path, *best) + "'" + where;
 }
 
 [[noreturn]] void missing_key(const DocumentState& s, const TableEntry& e, std::string_view key,
@@ -979,9 +983,27 @@ std::vector<std::string> Table::strings(std::string_view key, std::optional<std:
   return v;
 }
 
+std::optional<std::string> Table::unknown_key_like(std::string_view key) const {
+  return misspelling_of(state_->tables[id_], key, false);
+}
+
+namespace {
+
+/// [tiem] next to the [time] the program asks for: the misspelling is the error.
+void reject_misspelt_table(const DocumentState& s, const TableEntry& e, std::string_view key, bool array) {
+  if (auto typo = misspelling_of(e, key, true)) {
+    const std::string full = join(e.path, key);
+    const std::string header = array ? "[[" + without_indices(full) + "]]" : "[" + without_indices(full) + "]";
+    throw Error(table_where(s, e) + ": unknown table '" + *typo + " (misspelt?); did you mean " + header + "?");
+  }
+}
+
+}  // namespace
+
 std::optional<Table> Table::optional_table(std::string_view key) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];
+  reject_misspelt_table(s, e, key, false);
   const toml::node* n = lookup(e, key);
   if (!n) return std::nullopt;
   auto* t = const_cast<toml::node*>(n)->as_table();
@@ -1007,6 +1029,7 @@ Table Table::table(std::string_view key) {
 std::vector<Table> Table::array_of_tables(std::string_view key) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];
+  reject_misspelt_table(s, e, key, true);
   const toml::node* n = lookup(e, key);
   std::vector<Table> result;
   if (!n) return result;

@@ -4,6 +4,8 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 #include <utility>
 
@@ -80,12 +82,15 @@ class Writer {
   Writer(std::filesystem::path target, std::filesystem::path tmp) : target_(std::move(target)), tmp_(std::move(tmp)) {}
 
   void require(bool ok, const std::string& what) const {
-    if (!ok) throw Error("cannot write checkpoint '" + target_.string() + "' (temporary '" + tmp_.string() + "'): " + what);
+    // HDF5 keeps the reason of a failed write(2) only in errno ("No space left on device").
+    if (!ok)
+      throw Error("cannot write checkpoint '" + target_.string() + "' (" + what + ")" +
+                  (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
   }
 
   void attribute(hid_t loc, const char* name, hid_t ftype, hid_t mtype, const void* value) const {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    require(space.ok(), "H5Screate");
+    require(space.ok(), "dataspace");
     Handle a(H5Acreate2(loc, name, ftype, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     require(a.ok() && H5Awrite(a.get(), mtype, value) >= 0, std::string("attribute '") + name + "'");
   }
@@ -104,7 +109,7 @@ class Writer {
   void string_dataset(hid_t loc, const char* name, const std::string& v) const {
     Handle t(string_type(v), H5Tclose);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    require(space.ok(), "H5Screate");
+    require(space.ok(), "dataspace");
     Handle d(H5Dcreate2(loc, name, t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
     require(d.ok() && H5Dwrite(d.get(), t.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.c_str()) >= 0,
             std::string("dataset '") + name + "'");
@@ -113,7 +118,7 @@ class Writer {
   void array(hid_t loc, const detail::ArrayRef& a) const {
     const hsize_t dims[2] = {static_cast<hsize_t>(a.count), static_cast<hsize_t>(a.components)};
     Handle space(H5Screate_simple(a.components == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    require(space.ok(), "H5Screate_simple");
+    require(space.ok(), "dataspace");
     const std::string where = a.group + "/" + a.name;
     Handle d(H5Dcreate2(loc, a.name.c_str(), file_type(a.type), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
              H5Dclose);
@@ -155,6 +160,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
   tmp += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
   const QuietHdf5 quiet;
   const Writer w(file, tmp);
+  errno = 0;
   try {
     {
       Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
@@ -179,7 +185,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
         for (const ArrayRef& a : arrays)
           if (a.group == group) w.array(g.get(), a);
       }
-      w.require(H5Fflush(root, H5F_SCOPE_GLOBAL) >= 0, "H5Fflush");
+      w.require(H5Fflush(root, H5F_SCOPE_GLOBAL) >= 0, "writing the file");
     }
   } catch (...) {
     remove_quietly(tmp);
