@@ -20,7 +20,8 @@
 # build.  wall_s is PySPH's own "Run took: X secs" from the timed run's .log:
 # the wall time of Solver.solve() (initial acceleration + time-step loop + the
 # initial and final output dumps), excluding setup/compilation.  steps is the
-# solver's iteration count stored in the final .npz output, N_fluid the sizes
+# solver's iteration count stored in the final output (.npz, or .hdf5 when h5py
+# is installed; bench/pysph/last_output.py finds it), N_fluid the sizes
 # of the fluid1 + fluid2 arrays in that file.
 #
 # The timing is only meaningful on an otherwise idle machine (with OpenMP a
@@ -65,8 +66,9 @@ head -n1 /proc/stat >"$WORK/stat.before"
 run_example "$WORK/timed" --tf "$TF" --pfreq 100000000
 head -n1 /proc/stat >"$WORK/stat.after"
 
-"$PY" - "$WORK/timed" "$OMP_NUM_THREADS" "$WORK" "$(getconf CLK_TCK)" <<'EOF'
-import glob, os, re, sys
+LAST="$("$PY" "$(dirname "$0")/last_output.py" "$WORK/timed")"
+"$PY" - "$WORK/timed" "$OMP_NUM_THREADS" "$WORK" "$(getconf CLK_TCK)" "$LAST" <<'EOF'
+import os, re, sys
 from pysph.solver.utils import load
 out, threads = sys.argv[1], sys.argv[2]
 log = open(os.path.join(out, "rt.log")).read()
@@ -76,8 +78,7 @@ m = re.findall(r"Run took: ([0-9.eE+-]+) secs", log)
 if not m:
     sys.exit("no 'Run took' line in the PySPH log")
 wall = float(m[-1])
-last = sorted(glob.glob(os.path.join(out, "*_[0-9]*.npz")))[-1]
-d = load(last)
+d = load(sys.argv[5])  # .npz, or .hdf5 where h5py is installed
 steps = int(d["solver_data"]["count"])
 nfluid = sum(d["arrays"][n].get_number_of_particles() for n in ("fluid1", "fluid2"))
 # CPU time used by other processes (and VM steal) while the timed run ran:
