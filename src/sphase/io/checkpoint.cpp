@@ -2,6 +2,8 @@
 #include "sphase/io/checkpoint.hpp"
 
 #include <hdf5.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -143,6 +145,30 @@ void remove_quietly(const std::filesystem::path& p) {
   std::filesystem::remove(p, ignored);
 }
 
+/// A full disk or a file-size limit is reported before HDF5 writes anything: a write that
+/// fails inside the library can leave it with a half-written file it tries to flush again at
+/// exit.
+void check_room_for(const std::filesystem::path& file, const std::vector<detail::ArrayRef>& arrays,
+                    std::size_t text_bytes) {
+  double bytes = 16384 + static_cast<double>(text_bytes);  // attributes, object headers
+  for (const auto& a : arrays)
+    bytes += static_cast<double>(a.count) * a.components * (a.type == detail::Element::Int32 ? 4 : 8);
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  struct statvfs vfs {};
+  if (::statvfs(dir.c_str(), &vfs) == 0) {
+    const double free_bytes = static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+    if (free_bytes < bytes)
+      throw Error("cannot write checkpoint '" + file.string() + "': " + std::strerror(ENOSPC) + " (it needs about " +
+                  std::to_string(static_cast<long long>(bytes / 1e6) + 1) + " MB, " +
+                  std::to_string(static_cast<long long>(free_bytes / 1e6)) + " MB are free)");
+  }
+  rlimit rl{};
+  if (::getrlimit(RLIMIT_FSIZE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && static_cast<double>(rl.rlim_cur) < bytes)
+    throw Error("cannot write checkpoint '" + file.string() + "': " + std::strerror(EFBIG) + " (it needs about " +
+                std::to_string(static_cast<long long>(bytes)) + " bytes, the file size limit is " +
+                std::to_string(static_cast<long long>(rl.rlim_cur)) + ")");
+}
+
 }  // namespace
 
 namespace detail {
@@ -158,12 +184,17 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
   }
   std::filesystem::path tmp = file;
   tmp += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
+  check_room_for(file, arrays, info.parameters.size());
   const QuietHdf5 quiet;
   const Writer w(file, tmp);
   errno = 0;
   try {
     {
-      Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+      // STRONG: closing the file closes whatever a failed write left open in it, so that a
+      // failure leaves nothing for the library to flush again when the program exits.
+      Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+      w.require(fapl.ok() && H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) >= 0, "file access properties");
+      Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
       w.require(f.ok(), "cannot create the file");
       const hid_t root = f.get();
       w.attribute(root, "format", std::string(kFormat));
