@@ -58,3 +58,16 @@ add_test(NAME cli_checkpoint_wall_interval
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/checkpoint_wall
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint_wall.cmake)
 set_tests_properties(cli_checkpoint_wall_interval PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The output-folder rule: no run mixes its files with an earlier run's, and nothing is written
+# before every check has passed.
+add_test(NAME cli_output_folder_rule
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/output_folder
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_folder.cmake)
+set_tests_properties(cli_output_folder_rule PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Runs that could not end (intervals far below the time step, absurd lengths) are refused.
+add_test(NAME cli_runs_that_cannot_end
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/run_limits
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_limits.cmake)
+set_tests_properties(cli_runs_that_cannot_end PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1")

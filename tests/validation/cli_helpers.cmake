@@ -1,0 +1,47 @@
+# Helpers shared by the command-line tests.
+
+# sphase_expect_failure(NEEDLES... ARGS ...): sphase must exit non-zero with every needle in its
+# error output; the output is left in `last_err`.
+function(sphase_expect_failure)
+  cmake_parse_arguments(P "" "" "NEEDLES;ARGS" ${ARGN})
+  execute_process(COMMAND ${SPHASE} ${P_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "sphase ${P_ARGS} succeeded; expected an error naming ${P_NEEDLES}\n${out}")
+  endif()
+  foreach(needle IN LISTS P_NEEDLES)
+    string(FIND "${err}" "${needle}" pos)
+    if(pos EQUAL -1)
+      message(FATAL_ERROR "sphase ${P_ARGS}: error lacks '${needle}' (${rc}):\n${err}")
+    endif()
+  endforeach()
+  set(last_err "${err}" PARENT_SCOPE)
+  set(last_rc "${rc}" PARENT_SCOPE)
+endfunction()
+
+function(sphase_expect_success)
+  execute_process(COMMAND ${SPHASE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sphase ${ARGN} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_out "${out}" PARENT_SCOPE)
+  set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+
+# A listing of every file under dir with its hash, to compare a folder before and after.
+function(sphase_folder_digest dir var)
+  file(GLOB_RECURSE files RELATIVE ${dir} ${dir}/*)
+  list(SORT files)
+  set(digest "")
+  foreach(f IN LISTS files)
+    file(SHA256 ${dir}/${f} h)
+    string(APPEND digest "${f}=${h};")
+  endforeach()
+  set(${var} "${digest}" PARENT_SCOPE)
+endfunction()
+
+function(sphase_expect_unchanged dir before what)
+  sphase_folder_digest(${dir} after)
+  if(NOT after STREQUAL before)
+    message(FATAL_ERROR "${what}: ${dir} changed\nbefore: ${before}\nafter:  ${after}")
+  endif()
+endfunction()
