@@ -23,7 +23,7 @@ sphase_expect_success(run two_fluid_box --quiet --set particles.resolution=10 --
                       --set time.max_steps=2 --output ${WORK}/bounded)
 # A step count within the limit whose timed estimate exceeds a year is refused by check.
 sphase_expect_failure(NEEDLES "years" "time.max_steps" ARGS check dam_break_3d --steps 1 --set time.end=1e6
-                      --set time.max_steps=900000000)
+                      --set time.max_steps=999999999)
 # A short interval that gives few outputs is fine (a very short run).
 sphase_expect_success(check two_fluid_box --steps 1 --set time.end=1e-6)
 message(STATUS "runs that could not end are refused")
