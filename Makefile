@@ -14,7 +14,7 @@ build: deps
 
 # The default case (the paper's Rayleigh-Taylor at 60x120), compared with its reference and plotted.
 run: build
-	$(SPHASE) validate rayleigh_taylor --output output/rayleigh_taylor
+	$(SPHASE) validate rayleigh_taylor --overwrite --output output/rayleigh_taylor
 
 test: build
 	ctest --preset release -j $(JOBS)

@@ -4,7 +4,7 @@
 # Each test uses one thread: CTest runs tests side by side on the two cores.
 function(sphase_add_validation name timeout label)
   add_test(NAME validate_${name}
-           COMMAND sphase validate ${name} --output ${CMAKE_BINARY_DIR}/validation/${name})
+           COMMAND sphase validate ${name} --overwrite --output ${CMAKE_BINARY_DIR}/validation/${name})
   set_tests_properties(validate_${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
                        ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
@@ -24,7 +24,7 @@ foreach(case_file ${SPHASE_BUILTIN_CASES})
   get_filename_component(case_base ${case_file} NAME)
   string(REGEX REPLACE "\\.toml$" "" case_name "${case_base}")
   add_test(NAME smoke_case_${case_name}
-           COMMAND sphase run ${case_name} --quiet --set time.max_steps=3
+           COMMAND sphase run ${case_name} --quiet --overwrite --set time.max_steps=3
                    --output ${CMAKE_BINARY_DIR}/smoke/${case_name})
   set_tests_properties(smoke_case_${case_name} PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
@@ -71,3 +71,29 @@ add_test(NAME cli_runs_that_cannot_end
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/run_limits
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_limits.cmake)
 set_tests_properties(cli_runs_that_cannot_end PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Ctrl-C and SIGTERM during the particle build, and memory refused before allocating.
+add_test(NAME cli_responsiveness
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/responsiveness
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_responsiveness.cmake)
+set_tests_properties(cli_responsiveness PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Errors: one short line naming the key, option or file; no library text, no echoed input.
+add_test(NAME cli_error_messages
+         COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/messages
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages.cmake)
+set_tests_properties(cli_error_messages PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The PySPH comparison script reads PySPH's last output as .npz or .hdf5.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli_pysph_script_finds_hdf5_output
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DWORK=${CMAKE_BINARY_DIR}/pysph_last_output
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pysph_last_output.cmake)
+set_tests_properties(cli_pysph_script_finds_hdf5_output PROPERTIES LABELS unit TIMEOUT 60)
+
+# The malformed-input corpus (tests/malformed): every input fails with a short message naming
+# the key or file, and writes nothing.
+add_test(NAME cli_malformed_input_corpus
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/malformed/run_corpus.py $<TARGET_FILE:sphase>
+                 ${CMAKE_BINARY_DIR}/malformed)
+set_tests_properties(cli_malformed_input_corpus PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")

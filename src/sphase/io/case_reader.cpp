@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 
 namespace sphase::io {
 
@@ -557,7 +558,8 @@ void assign_override(DocumentState& s, toml::table& parent, const std::string& k
 
 void CaseDocument::apply_override(std::string_view assignment) {
   DocumentState& s = *state_;
-  const std::string text = "--set " + std::string(trim(assignment));
+  // Messages quote the assignment by its start: a 1 MB value is not repeated in every error.
+  const std::string text = "--set " + excerpt(trim(assignment), 80);
   if (s.reading_started)
     throw Error(text + ": overrides must be applied before the case is read (internal error)");
   std::string_view a = trim(assignment);

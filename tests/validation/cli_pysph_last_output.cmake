@@ -1,0 +1,30 @@
+# The PySPH comparison script finds PySPH's last output whether it wrote .npz or (with h5py
+# installed) .hdf5 files, by iteration number, and says so when there is none.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK}/hdf5 ${WORK}/npz ${WORK}/none)
+foreach(n 0 99 10100)
+  file(WRITE ${WORK}/hdf5/rayleigh_taylor_${n}.hdf5 "")
+  file(WRITE ${WORK}/npz/rayleigh_taylor_${n}.npz "")
+endforeach()
+file(WRITE ${WORK}/none/rt.log "")
+foreach(kind hdf5 npz)
+  execute_process(COMMAND ${PYTHON} ${SOURCE}/bench/pysph/last_output.py ${WORK}/${kind}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT rc EQUAL 0 OR NOT out STREQUAL "${WORK}/${kind}/rayleigh_taylor_10100.${kind}")
+    message(FATAL_ERROR "last ${kind} output: expected rayleigh_taylor_10100.${kind}, got (${rc}) '${out}' ${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${PYTHON} ${SOURCE}/bench/pysph/last_output.py ${WORK}/none
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(FIND "${err}" "no PySPH output" pos)
+if(rc EQUAL 0 OR pos EQUAL -1)
+  message(FATAL_ERROR "a folder without PySPH output was not reported (${rc}): ${err}")
+endif()
+# The script uses it (and no longer globs for .npz only).
+file(READ ${SOURCE}/bench/pysph/run_pysph_rt.sh script)
+string(FIND "${script}" "last_output.py" uses)
+string(FIND "${script}" "*_[0-9]*.npz" npz_only)
+if(uses EQUAL -1 OR NOT npz_only EQUAL -1)
+  message(FATAL_ERROR "bench/pysph/run_pysph_rt.sh does not take its last output from last_output.py")
+endif()
+message(STATUS "the PySPH script finds .npz and .hdf5 outputs")
