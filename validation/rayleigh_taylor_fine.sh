@@ -8,9 +8,9 @@ make -s build >/dev/null
 out=${1:-output/validate}
 S=build/release/apps/sphase/sphase
 status=0
-$S validate rayleigh_taylor --output "$out/rayleigh_taylor_60x120" || status=$?
+$S validate rayleigh_taylor --overwrite --output "$out/rayleigh_taylor_60x120" || status=$?
 start=$(date +%s)
-$S validate rayleigh_taylor --set particles.resolution=120 --output "$out/rayleigh_taylor_120x240" || status=$?
+$S validate rayleigh_taylor --overwrite --set particles.resolution=120 --output "$out/rayleigh_taylor_120x240" || status=$?
 echo "rayleigh_taylor 120x240 wall time: $(( $(date +%s) - start )) s on $(nproc) cores"
 /usr/bin/python3 validation/rt_tip_convergence.py "$out/rayleigh_taylor_60x120" 0.016666666666666666 \
   "$out/rayleigh_taylor_120x240" 0.008333333333333333 || status=$?
