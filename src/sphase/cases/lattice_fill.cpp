@@ -5,7 +5,7 @@
 
 #include "sphase/cases/expression.hpp"
 #include "sphase/core/error.hpp"
-#include "sphase/io/interrupt.hpp"
+#include "sphase/core/stop_signal.hpp"
 
 namespace sphase::cases {
 
@@ -61,7 +61,7 @@ void for_each_lattice_point(const std::array<long, D>& lo, const std::array<long
   std::array<long, D> i = lo;
   std::uint32_t visited = 0;
   while (true) {
-    if ((++visited & 0xffffu) == 0 && io::interrupt_requested())
+    if ((++visited & 0xffffu) == 0 && stop_requested())
       throw InterruptedError("interrupted while building the particles; nothing was written");
     f(i);
     int d = 0;
