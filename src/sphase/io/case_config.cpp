@@ -343,6 +343,9 @@ SimulationConfig read_case(CaseDocument& doc) {
     phase_index[p.name] = static_cast<int>(c.phases.size());
     c.phases.push_back(p);
   }
+  // A misspelt [[phases]] entry would surface as an unknown phase name in a region: name it first.
+  if (auto typo = root.unknown_table_like("phase"))
+    root.fail("phase", "unknown table '" + *typo + " (misspelt?); did you mean [[phase]]?");
   if (c.phases.empty()) root.fail("phase", "at least one [[phase]] table is required");
   SPHASE_REQUIRE(c.phases.size() < 256, "too many phases");
 

@@ -989,23 +989,13 @@ std::optional<std::string> Table::unknown_key_like(std::string_view key) const {
   return misspelling_of(state_->tables[id_], key, false);
 }
 
-namespace {
-
-/// [tiem] next to the [time] the program asks for: the misspelling is the error.
-void reject_misspelt_table(const DocumentState& s, const TableEntry& e, std::string_view key, bool array) {
-  if (auto typo = misspelling_of(e, key, true)) {
-    const std::string full = join(e.path, key);
-    const std::string header = array ? "[[" + without_indices(full) + "]]" : "[" + without_indices(full) + "]";
-    throw Error(table_where(s, e) + ": unknown table '" + *typo + " (misspelt?); did you mean " + header + "?");
-  }
+std::optional<std::string> Table::unknown_table_like(std::string_view key) const {
+  return misspelling_of(state_->tables[id_], key, true);
 }
-
-}  // namespace
 
 std::optional<Table> Table::optional_table(std::string_view key) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];
-  reject_misspelt_table(s, e, key, false);
   const toml::node* n = lookup(e, key);
   if (!n) return std::nullopt;
   auto* t = const_cast<toml::node*>(n)->as_table();
@@ -1031,7 +1021,6 @@ Table Table::table(std::string_view key) {
 std::vector<Table> Table::array_of_tables(std::string_view key) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];
-  reject_misspelt_table(s, e, key, true);
   const toml::node* n = lookup(e, key);
   std::vector<Table> result;
   if (!n) return result;

@@ -124,6 +124,8 @@ class Table {
   /// A key present in this table, not asked for, within a small edit distance of `key` (a
   /// misspelling of it): "'particles.resolutoin' (line 16)".
   std::optional<std::string> unknown_key_like(std::string_view key) const;
+  /// The same for a table or array of tables ("[[phases]]" beside the "[[phase]]" asked for).
+  std::optional<std::string> unknown_table_like(std::string_view key) const;
   /// Is the key present? Records it as allowed but does not mark it used.
   bool has(std::string_view key) const;
   /// A required sub-table (plain or inline); error if absent or not a table.
