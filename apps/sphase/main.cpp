@@ -265,7 +265,10 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
     std::printf("  dt0 = %.4g (%s limit), end time %.6g: about %.3g steps%s\n", s.dt(), step_limit_name(s.step_limit()),
                 c.t_end, steps, c.max_steps > 0 && steps == static_cast<double>(c.max_steps) ? " (time.max_steps)" : "");
     const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < probe_steps; ++k) s.step();
+    for (long k = 0; k < probe_steps; ++k) {
+      if (io::interrupt_requested()) throw InterruptedError("interrupted during the probe steps; nothing was written");
+      s.step();
+    }
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double per_step = el / static_cast<double>(std::max(probe_steps, 1L));
     const double minutes = per_step * steps / 60;
@@ -435,7 +438,9 @@ int main(int argc, char** argv) {
       }
       omp_set_num_threads(static_cast<int>(threads));
     }
-    io::install_interrupt_handler();
+    // run and check stop at Ctrl-C/SIGTERM themselves (state written, or nothing written during
+    // the particle build); the other subcommands keep the default (the process ends).
+    if (run->parsed() || check->parsed()) io::install_interrupt_handler();
     if ((run->parsed() && run->count("--output") > 0 && output.empty()) ||
         (val->parsed() && val->count("--output") > 0 && voutput.empty()))
       throw Error("--output: the folder name is empty");
