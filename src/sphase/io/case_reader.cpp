@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 
 namespace sphase::io {
 
@@ -71,7 +72,7 @@ bool is_bare_key(std::string_view k) {
 }
 
 /// A string in double quotes with escapes, shortened if very long (for messages).
-std::string quote(std::string_view s, std::size_t max_len = 80) {
+std::string quote(std::string_view s, std::size_t max_len = 60) {
   std::string out = "\"";
   std::size_t n = 0;
   for (char c : s) {
@@ -100,7 +101,8 @@ std::string quote(std::string_view s, std::size_t max_len = 80) {
 }
 
 std::string key_display(std::string_view k) {
-  return is_bare_key(k) ? std::string(k) : quote(k, 1000);
+  if (k.size() > 60) return quote(k, 60);  // a 100 kB key is quoted by its start
+  return is_bare_key(k) ? std::string(k) : quote(k, 60);
 }
 
 std::string join(std::string_view path, std::string_view key) {
@@ -118,7 +120,7 @@ std::string join_list(const std::vector<std::string>& items, bool quoted) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i) out += ", ";
-    out += quoted ? quote(items[i], 1000) : items[i];
+    out += quoted ? quote(items[i], 60) : items[i];
   }
   return out;
 }
@@ -255,9 +257,36 @@ std::string without_indices(std::string_view path) {
   return out;
 }
 
+/// A key present in the table that the program has not asked for and that is within a small
+/// edit distance of `wanted` (the misspelling of a required key), with its location.
+std::optional<std::string> misspelling_of(const TableEntry& e, std::string_view wanted, bool tables) {
+  std::vector<std::string> unknown;
+  for (auto&& [k, v] : *e.node) {
+    if (v.is_table() != tables && !(tables && v.is_array_of_tables())) continue;
+    if (k.str() == wanted || std::find(e.allowed.begin(), e.allowed.end(), k.str()) != e.allowed.end()) continue;
+    unknown.emplace_back(k.str());
+  }
+  const std::vector<std::string> target{std::string(wanted)};
+  std::optional<std::string> best;
+  std::size_t best_d = 0;
+  for (const auto& u : unknown)
+    if (closest(u, target) && (!best || edit_distance(u, wanted) < best_d)) {
+      best = u;
+      best_d = edit_distance(u, wanted);
+    }
+  if (!best) return std::nullopt;
+  std::string where;
+  if (auto it = e.node->find(*best); it != e.node->end() && has_line(it->first.source()))
+    where = " (line " + std::to_string(it->first.source().begin.line) + ")";
+  return join(e.path, *best) + "'" + where;
+}
+
 [[noreturn]] void missing_key(const DocumentState& s, const TableEntry& e, std::string_view key,
                               const std::string& what) {
   const std::string where = table_where(s, e);
+  if (auto typo = misspelling_of(e, key, false))
+    throw Error(where + ": missing required key '" + join(e.path, key) + "' (" + what + "); the unknown key '" +
+                *typo + " is probably meant: did you mean '" + key_display(key) + "'?");
   std::string add = e.path.empty() ? "at the top level, before any [table] header" : "to " + label(e.path);
   throw Error(where + ": missing required key '" + join(e.path, key) + "' (" + what + "); add '" +
               key_display(key) + " = ...' " + add);
@@ -529,7 +558,8 @@ void assign_override(DocumentState& s, toml::table& parent, const std::string& k
 
 void CaseDocument::apply_override(std::string_view assignment) {
   DocumentState& s = *state_;
-  const std::string text = "--set " + std::string(trim(assignment));
+  // Messages quote the assignment by its start: a 1 MB value is not repeated in every error.
+  const std::string text = "--set " + excerpt(trim(assignment), 80);
   if (s.reading_started)
     throw Error(text + ": overrides must be applied before the case is read (internal error)");
   std::string_view a = trim(assignment);
@@ -955,6 +985,14 @@ std::vector<std::string> Table::strings(std::string_view key, std::optional<std:
   return v;
 }
 
+std::optional<std::string> Table::unknown_key_like(std::string_view key) const {
+  return misspelling_of(state_->tables[id_], key, false);
+}
+
+std::optional<std::string> Table::unknown_table_like(std::string_view key) const {
+  return misspelling_of(state_->tables[id_], key, true);
+}
+
 std::optional<Table> Table::optional_table(std::string_view key) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];
@@ -973,6 +1011,9 @@ Table Table::table(std::string_view key) {
   const TableEntry& e = s.tables[id_];
   const std::string full = join(e.path, key);
   const std::string header = without_indices(full);
+  if (auto typo = misspelling_of(e, key, true))
+    throw Error(table_where(s, e) + ": missing required table [" + full + "]; the unknown table '" + *typo +
+                " is probably meant: did you mean [" + header + "]?");
   throw Error(table_where(s, e) + ": missing required table [" + full + "]; add a [" + header + "] section" +
               (header != full ? " below the [[...]] entry it belongs to" : " to the case file"));
 }

@@ -2,8 +2,12 @@
 #include "sphase/io/checkpoint.hpp"
 
 #include <hdf5.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 #include <utility>
 
@@ -80,12 +84,15 @@ class Writer {
   Writer(std::filesystem::path target, std::filesystem::path tmp) : target_(std::move(target)), tmp_(std::move(tmp)) {}
 
   void require(bool ok, const std::string& what) const {
-    if (!ok) throw Error("cannot write checkpoint '" + target_.string() + "' (temporary '" + tmp_.string() + "'): " + what);
+    // HDF5 keeps the reason of a failed write(2) only in errno ("No space left on device").
+    if (!ok)
+      throw Error("cannot write checkpoint '" + target_.string() + "' (" + what + ")" +
+                  (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
   }
 
   void attribute(hid_t loc, const char* name, hid_t ftype, hid_t mtype, const void* value) const {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    require(space.ok(), "H5Screate");
+    require(space.ok(), "dataspace");
     Handle a(H5Acreate2(loc, name, ftype, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     require(a.ok() && H5Awrite(a.get(), mtype, value) >= 0, std::string("attribute '") + name + "'");
   }
@@ -104,7 +111,7 @@ class Writer {
   void string_dataset(hid_t loc, const char* name, const std::string& v) const {
     Handle t(string_type(v), H5Tclose);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    require(space.ok(), "H5Screate");
+    require(space.ok(), "dataspace");
     Handle d(H5Dcreate2(loc, name, t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
     require(d.ok() && H5Dwrite(d.get(), t.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.c_str()) >= 0,
             std::string("dataset '") + name + "'");
@@ -113,7 +120,7 @@ class Writer {
   void array(hid_t loc, const detail::ArrayRef& a) const {
     const hsize_t dims[2] = {static_cast<hsize_t>(a.count), static_cast<hsize_t>(a.components)};
     Handle space(H5Screate_simple(a.components == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-    require(space.ok(), "H5Screate_simple");
+    require(space.ok(), "dataspace");
     const std::string where = a.group + "/" + a.name;
     Handle d(H5Dcreate2(loc, a.name.c_str(), file_type(a.type), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
              H5Dclose);
@@ -138,6 +145,30 @@ void remove_quietly(const std::filesystem::path& p) {
   std::filesystem::remove(p, ignored);
 }
 
+/// A full disk or a file-size limit is reported before HDF5 writes anything: a write that
+/// fails inside the library can leave it with a half-written file it tries to flush again at
+/// exit.
+void check_room_for(const std::filesystem::path& file, const std::vector<detail::ArrayRef>& arrays,
+                    std::size_t text_bytes) {
+  double bytes = 16384 + static_cast<double>(text_bytes);  // attributes, object headers
+  for (const auto& a : arrays)
+    bytes += static_cast<double>(a.count) * a.components * (a.type == detail::Element::Int32 ? 4 : 8);
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  struct statvfs vfs {};
+  if (::statvfs(dir.c_str(), &vfs) == 0) {
+    const double free_bytes = static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+    if (free_bytes < bytes)
+      throw Error("cannot write checkpoint '" + file.string() + "': " + std::strerror(ENOSPC) + " (it needs about " +
+                  std::to_string(static_cast<long long>(bytes / 1e6) + 1) + " MB, " +
+                  std::to_string(static_cast<long long>(free_bytes / 1e6)) + " MB are free)");
+  }
+  rlimit rl{};
+  if (::getrlimit(RLIMIT_FSIZE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && static_cast<double>(rl.rlim_cur) < bytes)
+    throw Error("cannot write checkpoint '" + file.string() + "': " + std::strerror(EFBIG) + " (it needs about " +
+                std::to_string(static_cast<long long>(bytes)) + " bytes, the file size limit is " +
+                std::to_string(static_cast<long long>(rl.rlim_cur)) + ")");
+}
+
 }  // namespace
 
 namespace detail {
@@ -153,11 +184,17 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
   }
   std::filesystem::path tmp = file;
   tmp += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
+  check_room_for(file, arrays, info.parameters.size());
   const QuietHdf5 quiet;
   const Writer w(file, tmp);
+  errno = 0;
   try {
     {
-      Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+      // STRONG: closing the file closes whatever a failed write left open in it, so that a
+      // failure leaves nothing for the library to flush again when the program exits.
+      Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+      w.require(fapl.ok() && H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) >= 0, "file access properties");
+      Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
       w.require(f.ok(), "cannot create the file");
       const hid_t root = f.get();
       w.attribute(root, "format", std::string(kFormat));
@@ -180,7 +217,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
         for (const ArrayRef& a : arrays)
           if (a.group == group) w.array(g.get(), a);
       }
-      w.require(H5Fflush(root, H5F_SCOPE_GLOBAL) >= 0, "H5Fflush");
+      w.require(H5Fflush(root, H5F_SCOPE_GLOBAL) >= 0, "writing the file");
     }
   } catch (...) {
     remove_quietly(tmp);
