@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstddef>
 
+/// Forces inlining of a small function called per pair from the pair loop (terms whose call
+/// the compiler's heuristics would otherwise keep out of the loop).
+#define SPHASE_INLINE [[gnu::always_inline]] inline
+
 namespace sphase {
 
 using Real = double;

@@ -134,25 +134,34 @@ constexpr std::size_t first_with() {
   return sizeof...(Results);
 }
 
-/// Adds the per-term results for quantity Q into `into`, folding the terms' values first
-/// (left to right: the first term's value, plus the second's, ...) so that a pass of several
-/// terms does the arithmetic of one hand-written expression.
-template <class Q, class Into, class... Results, std::size_t... K>
-inline void add_folded(Into& into, const std::tuple<Results...>& res, std::index_sequence<K...>) {
-  constexpr std::size_t first = first_with<Q, Results...>();
-  if constexpr (first < sizeof...(Results)) {
-    auto acc = std::get<first>(res).template get<Q>();
-    ([&] {
-      if constexpr (K > first && std::tuple_element_t<K, std::tuple<Results...>>::template has<Q>)
-        acc += std::get<K>(res).template get<Q>();
-    }(), ...);
-    into.template get<Q>() += acc;
-  }
+/// A term's sums as seen by fluid–wall pairs: none if it has no wall pair.
+template <class Term, int D>
+struct WallSumsOf { using type = std::conditional_t<HasWallPair<Term, D>, typename Term::sums, SumList<>>; };
+
+/// total += part, quantity by quantity.
+template <class Total, class Part, class... Q>
+inline void add_into(Total& total, const Part& part, SumList<Q...>) {
+  ((total.template get<Q>() += part.template get<Q>()), ...);
 }
 
-template <class Into, class... Results, class... Q>
-inline void add_all(Into& into, const std::tuple<Results...>& res, SumList<Q...>) {
-  (add_folded<Q>(into, res, std::index_sequence_for<Results...>{}), ...);
+/// Whether term K is the first of Lists... (the terms' sum lists) to add to quantity Q.
+template <class Q, std::size_t K, class... Lists>
+constexpr bool first_to_add() {
+  constexpr bool has[] = {Lists::template contains<Q>..., false};
+  for (std::size_t k = 0; k < K; ++k)
+    if (has[k]) return false;
+  return has[K];
+}
+
+/// Folds term K's contribution `part` into the pair's total: the first term to add to a
+/// quantity assigns it, the later ones add, left to right, so that a pass of several terms
+/// does the arithmetic of one hand-written expression (f = f_pressure + f_viscous).
+template <std::size_t K, class... Lists, class Total, class Part, class... Q>
+inline void fold_into(Total& total, const Part& part, SumList<Q...>) {
+  ([&] {
+    if constexpr (first_to_add<Q, K, Lists...>()) total.template get<Q>() = part.template get<Q>();
+    else total.template get<Q>() += part.template get<Q>();
+  }(), ...);
 }
 
 }  // namespace detail
@@ -212,11 +221,10 @@ class PairPass {
       if constexpr (fluid_pairs) {
         auto pair = [&](std::uint32_t j, const PairGeometry<D>& g) {
           const auto pb = particles(terms, fviews, j, std::index_sequence_for<Terms...>{});
-          const auto res = pair_results(terms, pa, pb, g, std::index_sequence_for<Terms...>{});
-          const auto to_a = std::apply([](const auto&... r) { return std::make_tuple(r.to_a...); }, res);
-          const auto to_b = std::apply([](const auto&... r) { return std::make_tuple(r.to_b...); }, res);
-          detail::add_all(si, to_a, List{});
-          detail::add_all(acc[j], to_b, List{});
+          Total to_a, to_b;
+          pair_terms(terms, pa, pb, g, to_a, to_b, std::index_sequence_for<Terms...>{});
+          si += to_a;
+          acc[j] += to_b;
         };
         if constexpr (FluidSrc == Pairs::Kept) {
           const std::size_t b0 = c.fluid_nbrs->begin(i), e0 = b0 + kept.fluid_n[i];
@@ -253,8 +261,9 @@ class PairPass {
       if constexpr (WallSrc != Pairs::None) {
         auto wall_pair = [&](std::uint32_t w, const PairGeometry<D>& g) {
           if constexpr (wall_terms) {
-            const auto res = wall_results(terms, pa, wviews, w, g, std::index_sequence_for<Terms...>{});
-            detail::add_all(si, res, List{});
+            Total to_a;
+            wall_terms_of(terms, pa, wviews, w, g, to_a, std::index_sequence_for<Terms...>{});
+            si += to_a;
           }
         };
         if constexpr (WallSrc == Pairs::Kept) {
@@ -314,27 +323,32 @@ class PairPass {
     Total s{};
     [[maybe_unused]] auto one = [&]<std::size_t k>() {
       using T = std::tuple_element_t<k, std::tuple<Terms...>>;
-      if constexpr (detail::HasSelf<T, D>) detail::add_all(s, std::make_tuple(std::get<k>(t).self(std::get<k>(pa))), List{});
+      if constexpr (detail::HasSelf<T, D>) detail::add_into(s, std::get<k>(t).self(std::get<k>(pa)), typename T::sums{});
     };
     (one.template operator()<K>(), ...);
     return s;
   }
+  // The pair's contributions to a and b, folded over the terms in order.
   template <class Pa, std::size_t... K>
-  static auto pair_results(const std::tuple<Terms...>& t, const Pa& pa, const Pa& pb, const PairGeometry<D>& g,
-                           std::index_sequence<K...>) {
-    return std::make_tuple(std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g)...);
+  static void pair_terms(const std::tuple<Terms...>& t, const Pa& pa, const Pa& pb, const PairGeometry<D>& g, Total& to_a,
+                         Total& to_b, std::index_sequence<K...>) {
+    ([&] {
+      const auto r = std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g);
+      detail::fold_into<K, typename Terms::sums...>(to_a, r.to_a, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
+      detail::fold_into<K, typename Terms::sums...>(to_b, r.to_b, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
+    }(), ...);
   }
+  // A fluid–wall pair's contribution to a, folded over the terms that have wall pairs.
   template <class Pa, class WViews, std::size_t... K>
-  static auto wall_results(const std::tuple<Terms...>& t, const Pa& pa, const WViews& wv, std::uint32_t w,
-                           const PairGeometry<D>& g, std::index_sequence<K...>) {
-    return std::tuple_cat(wall_result<K>(t, pa, wv, w, g)...);
-  }
-  template <std::size_t K, class Pa, class WViews>
-  static auto wall_result(const std::tuple<Terms...>& t, const Pa& pa, const WViews& wv, std::uint32_t w,
-                          const PairGeometry<D>& g) {
-    using T = std::tuple_element_t<K, std::tuple<Terms...>>;
-    if constexpr (detail::HasWallPair<T, D>) return std::make_tuple(std::get<K>(t).wall_pair(std::get<K>(pa), std::get<K>(wv), w, g));
-    else return std::tuple<>{};
+  static void wall_terms_of(const std::tuple<Terms...>& t, const Pa& pa, const WViews& wv, std::uint32_t w,
+                            const PairGeometry<D>& g, Total& to_a, std::index_sequence<K...>) {
+    ([&] {
+      using T = std::tuple_element_t<K, std::tuple<Terms...>>;
+      if constexpr (detail::HasWallPair<T, D>) {
+        const auto r = std::get<K>(t).wall_pair(std::get<K>(pa), std::get<K>(wv), w, g);
+        detail::fold_into<K, typename detail::WallSumsOf<Terms, D>::type...>(to_a, r, typename T::sums{});
+      }
+    }(), ...);
   }
 
   std::atomic<std::uint64_t> pairs_{0};

@@ -18,7 +18,7 @@ struct WallAdami2012 {
     Real sum_w = 0, sum_pw = 0;
     Vec<D> sum_rho_r_w{}, sum_vw{};
 
-    void add(Real w, Real p_f, Real rho_f, const Vec<D>& r_wf, const Vec<D>& v_f) {
+    SPHASE_INLINE void add(Real w, Real p_f, Real rho_f, const Vec<D>& r_wf, const Vec<D>& v_f) {
       sum_w += w;
       sum_pw += p_f * w;
       sum_rho_r_w += (rho_f * w) * r_wf;
@@ -59,7 +59,7 @@ struct WallAdami2012 {
               1 + static_cast<std::size_t>(f.template get<fluid_field::phase>(i))};
     }
     /// g is the pair geometry from the fluid side (r = r_f − r_w): r_wf = −r.
-    void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
+    SPHASE_INLINE void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
       const Vec<D> r_wf = -g.r;
       wall_slots[0].add(g.w, a.p, a.rho, r_wf, a.v);
       if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho, r_wf, a.v);
