@@ -41,7 +41,7 @@ for t in 1 2; do
     n=$(cut -d' ' -f3 /tmp/cmp_new.$$ | head -1)
     printf "%-62s %-8s %-36s %-36s %.3f  (peak RSS old %d kB, new %d kB, N_fluid %d)\n" "$r" "$t" \
       "$(cut -d' ' -f1 /tmp/cmp_old.$$ | stats)" "$(cut -d' ' -f1 /tmp/cmp_new.$$ | stats)" \
-      "$(echo "$bn / $bo" | bc -l)" "$mo" "$mn" "$n"
+      "$(awk -v a="$bn" -v b="$bo" 'BEGIN {print a / b}')" "$mo" "$mn" "$n"
   done
 done
 rm -f /tmp/cmp_old.$$ /tmp/cmp_new.$$

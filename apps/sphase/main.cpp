@@ -20,6 +20,7 @@
 #include "sphase/run/runner.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/io/checkpoint.hpp"
+#include "wait_policy.hpp"
 #include "sphase/io/interrupt.hpp"
 #include "sphase/io/output_folder.hpp"
 #include "sphase/io/system_limits.hpp"
@@ -357,6 +358,7 @@ std::string describe(const std::filesystem::filesystem_error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sphase::app::use_short_spin_by_default(argv);
   CLI::App app{"sphase: multiphase SPH for buoyancy-driven flows (Hu & Adams WCSPH)"};
   app.require_subcommand(1);
   std::string threads_arg;

@@ -97,3 +97,7 @@ add_test(NAME cli_malformed_input_corpus
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/malformed/run_corpus.py $<TARGET_FILE:sphase>
                  ${CMAKE_BINARY_DIR}/malformed)
 set_tests_properties(cli_malformed_input_corpus PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+# No include runs from a lower layer of src/sphase to a higher one (docs/architecture.md).
+add_test(NAME layers_point_one_way COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+set_tests_properties(layers_point_one_way PROPERTIES LABELS unit TIMEOUT 60)

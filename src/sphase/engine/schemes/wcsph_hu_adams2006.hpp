@@ -123,7 +123,7 @@ class WcsphHuAdams2006 {
   /// Density, pressure, wall fields and accelerations at the current positions.
   void evaluate(System& s) {
     s.update_lists();
-    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() { evaluate_with<ForceSrc, ForceTerms...>(s); });
+    run_passes(s, nullptr, 0);
   }
 
   /// Fluid and wall fields read by the force pass the case selects.
@@ -167,6 +167,7 @@ class WcsphHuAdams2006 {
     VecD* v = s.fluid.v.data();
     const VecD* a = s.fluid.a.data();
     std::uint64_t rate_pairs = 0;
+    Real moved2 = 0;  // largest squared displacement since the last list build
     if (s.cfg.density == DensityMethod::Continuity) {
       const auto ctx = s.pair_context();
       RatePass rate;
@@ -181,27 +182,31 @@ class WcsphHuAdams2006 {
         rate.run(ctx, terms, [&](std::size_t i, const auto& sum) {
           drho[i] = rho[i] * sum.template get<sum::velocity_divergence>();
         });
-        #pragma omp for schedule(static)
+        #pragma omp for schedule(static) reduction(max : moved2)
         for (std::size_t i = 0; i < n; ++i) {
           rho[i] += dt * drho[i];
           x[i] += dt * v[i];
           s.wrap_periodic(x[i]);
+          moved2 = std::max(moved2, s.moved2(i));
         }
       }
       rate_pairs = rate.pairs();
     } else {
-      #pragma omp parallel for schedule(static)
+      #pragma omp parallel for schedule(static) reduction(max : moved2)
       for (std::size_t i = 0; i < n; ++i) {
         v[i] += (0.5 * dt) * a[i];
         x[i] += dt * v[i];
         s.wrap_periodic(x[i]);
+        moved2 = std::max(moved2, s.moved2(i));
       }
     }
     s.time += dt;
     ++s.steps;
-    evaluate(s);
+    if (s.lists_stale(moved2)) s.rebuild_lists();
+    StepScan scan;
+    run_passes(s, &scan, 0.5 * dt);  // with the second half kick and the end-of-step scan
     s.pairs += rate_pairs;
-    return kick_and_scan(s, 0.5 * dt);
+    return scan;
   }
 
   /// dρ/dt of the continuity form (eq. 11) at the current positions and velocities.
@@ -216,7 +221,17 @@ class WcsphHuAdams2006 {
   }
 
   /// The end-of-step scan without a kick (after construction or a restore).
-  StepScan scan(System& s) { return kick_and_scan(s, 0); }
+  StepScan scan(System& s) {
+    StepScan out;
+    #pragma omp parallel
+    {
+      StepScan mine;
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < s.fluid.size(); ++i) scan_particle(s, i, mine);
+      merge_scan(mine, out);
+    }
+    return out;
+  }
 
   /// Next time step from the acoustic, viscous and body-force limits (and the case's maximum).
   Real time_step(System& s, const StepScan& scan) const {
@@ -239,9 +254,18 @@ class WcsphHuAdams2006 {
   Real speed_limit() const { return c_max_; }
 
  private:
-  // The three passes at the current positions, in one parallel region.
-  template <Pairs ForceSrc, class PressureT, class... ForceTerms>
-  void evaluate_with(System& s) {
+  // The passes at the current positions; with `scan`, the force pass's finishing step also
+  // applies the kick v += kick · a and scans the particles for the next step.
+  void run_passes(System& s, StepScan* scan, Real kick) {
+    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() {
+      if (scan) evaluate_with<true, ForceSrc, ForceTerms...>(s, scan, kick);
+      else evaluate_with<false, ForceSrc, ForceTerms...>(s, scan, kick);
+    });
+  }
+
+  // The three passes in one parallel region.
+  template <bool KickAndScan, Pairs ForceSrc, class PressureT, class... ForceTerms>
+  void evaluate_with(System& s, StepScan* scan, Real kick) {
     DensityPass density;
     StatePass state;
     WallPass wall;
@@ -292,9 +316,15 @@ class WcsphHuAdams2006 {
           pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
         w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
       });
+      StepScan mine;
       force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
         f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
+        if constexpr (KickAndScan) {
+          f.v[i] += kick * f.a[i];
+          scan_particle(s, i, mine);
+        }
       });
+      if constexpr (KickAndScan) merge_scan(mine, *scan);
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
   }
@@ -313,32 +343,26 @@ class WcsphHuAdams2006 {
     return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
   }
 
-  // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
-  // step: largest speed and acceleration, and the stability checks.
-  StepScan kick_and_scan(System& s, Real kick) {
-    const std::size_t n = s.fluid.size();
-    VecD* v = s.fluid.v.data();
-    const VecD* a = s.fluid.a.data();
-    const VecD* x = s.fluid.x.data();
-    const Real* rho = s.fluid.rho.data();
-    const std::int32_t* ph = s.fluid.phase.data();
-    const Real vlimit2 = c_max_ * c_max_;
-    const Real max_dev = s.cfg.max_density_deviation;
-    const TaitEos* eos = eos_.data();
-    Real vmax2 = 0, amax2 = 0;
-    std::size_t bad = n;
-    #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2) reduction(min : bad)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (kick != 0) v[i] += kick * a[i];
-      const Real v2 = norm2(v[i]);
-      vmax2 = std::max(vmax2, v2);
-      amax2 = std::max(amax2, norm2(a[i]));
-      const Real dev = std::abs(rho[i] / eos[ph[i]].rho0 - 1);
-      bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(x[i]));
-      ok = ok && dev <= max_dev && v2 <= vlimit2;
-      if (!ok) bad = std::min(bad, i);
+  // What the end of a step checks of particle i: its speed and acceleration for the next time
+  // step, and whether it is still sound (finite, density deviation, speed below the sound speed).
+  void scan_particle(const System& s, std::size_t i, StepScan& scan) const {
+    const FluidSet<D>& f = s.fluid;
+    const Real v2 = norm2(f.v[i]);
+    scan.vmax2 = std::max(scan.vmax2, v2);
+    scan.amax2 = std::max(scan.amax2, norm2(f.a[i]));
+    const Real dev = std::abs(f.rho[i] / eos_[f.phase[i]].rho0 - 1);
+    bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(f.x[i]));
+    ok = ok && dev <= s.cfg.max_density_deviation && v2 <= c_max_ * c_max_;
+    if (!ok) scan.first_bad = std::min(scan.first_bad, i);
+  }
+  // Maxima and the smallest index do not depend on the order of merging.
+  static void merge_scan(const StepScan& mine, StepScan& all) {
+    #pragma omp critical(sphase_step_scan)
+    {
+      all.vmax2 = std::max(all.vmax2, mine.vmax2);
+      all.amax2 = std::max(all.amax2, mine.amax2);
+      all.first_bad = std::min(all.first_bad, mine.first_bad);
     }
-    return StepScan{vmax2, amax2, bad == n ? std::numeric_limits<std::size_t>::max() : bad};
   }
 
   std::vector<TaitEos> eos_;
