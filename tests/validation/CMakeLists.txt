@@ -101,3 +101,9 @@ set_tests_properties(cli_malformed_input_corpus PROPERTIES LABELS unit TIMEOUT 6
 # No include runs from a lower layer of src/sphase to a higher one (docs/architecture.md).
 add_test(NAME layers_point_one_way COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
 set_tests_properties(layers_point_one_way PROPERTIES LABELS unit TIMEOUT 60)
+
+# The interface-sharpness force (paper eq. 29) in a run: the paper's Rayleigh–Taylor case with it.
+add_test(NAME smoke_interface_sharpness
+         COMMAND sphase run rayleigh_taylor --quiet --overwrite --set time.max_steps=20 --set interface.sharpness=0.1
+                 --output ${CMAKE_BINARY_DIR}/smoke/rayleigh_taylor_sharpness)
+set_tests_properties(smoke_interface_sharpness PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")
