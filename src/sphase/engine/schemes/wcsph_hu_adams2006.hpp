@@ -123,7 +123,7 @@ class WcsphHuAdams2006 {
   /// Density, pressure, wall fields and accelerations at the current positions.
   void evaluate(System& s) {
     s.update_lists();
-    run_passes(s, nullptr, 0);
+    run_passes(s);
   }
 
   /// Fluid and wall fields read by the force pass the case selects.
@@ -203,10 +203,9 @@ class WcsphHuAdams2006 {
     s.time += dt;
     ++s.steps;
     if (s.lists_stale(moved2)) s.rebuild_lists();
-    StepScan scan;
-    run_passes(s, &scan, 0.5 * dt);  // with the second half kick and the end-of-step scan
+    run_passes(s);
     s.pairs += rate_pairs;
-    return scan;
+    return kick_and_scan(s, 0.5 * dt);
   }
 
   /// dρ/dt of the continuity form (eq. 11) at the current positions and velocities.
@@ -221,17 +220,7 @@ class WcsphHuAdams2006 {
   }
 
   /// The end-of-step scan without a kick (after construction or a restore).
-  StepScan scan(System& s) {
-    StepScan out;
-    #pragma omp parallel
-    {
-      StepScan mine;
-      #pragma omp for schedule(static)
-      for (std::size_t i = 0; i < s.fluid.size(); ++i) scan_particle(s, i, mine);
-      merge_scan(mine, out);
-    }
-    return out;
-  }
+  StepScan scan(System& s) { return kick_and_scan(s, 0); }
 
   /// Next time step from the acoustic, viscous and body-force limits (and the case's maximum).
   Real time_step(System& s, const StepScan& scan) const {
@@ -254,18 +243,14 @@ class WcsphHuAdams2006 {
   Real speed_limit() const { return c_max_; }
 
  private:
-  // The passes at the current positions; with `scan`, the force pass's finishing step also
-  // applies the kick v += kick · a and scans the particles for the next step.
-  void run_passes(System& s, StepScan* scan, Real kick) {
-    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() {
-      if (scan) evaluate_with<true, ForceSrc, ForceTerms...>(s, scan, kick);
-      else evaluate_with<false, ForceSrc, ForceTerms...>(s, scan, kick);
-    });
+  // The passes at the current positions.
+  void run_passes(System& s) {
+    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() { evaluate_with<ForceSrc, ForceTerms...>(s); });
   }
 
   // The three passes in one parallel region.
-  template <bool KickAndScan, Pairs ForceSrc, class PressureT, class... ForceTerms>
-  void evaluate_with(System& s, StepScan* scan, Real kick) {
+  template <Pairs ForceSrc, class PressureT, class... ForceTerms>
+  void evaluate_with(System& s) {
     DensityPass density;
     StatePass state;
     WallPass wall;
@@ -316,15 +301,9 @@ class WcsphHuAdams2006 {
           pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
         w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
       });
-      StepScan mine;
       force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
         f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
-        if constexpr (KickAndScan) {
-          f.v[i] += kick * f.a[i];
-          scan_particle(s, i, mine);
-        }
       });
-      if constexpr (KickAndScan) merge_scan(mine, *scan);
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
   }
@@ -345,16 +324,45 @@ class WcsphHuAdams2006 {
 
   // What the end of a step checks of particle i: its speed and acceleration for the next time
   // step, and whether it is still sound (finite, density deviation, speed below the sound speed).
-  void scan_particle(const System& s, std::size_t i, StepScan& scan) const {
+  struct ScanLimits {
+    const VecD* x; const VecD* v; const VecD* a; const Real* rho; const std::int32_t* phase;
+    const TaitEos* eos; Real max_dev, vlimit2;
+  };
+  ScanLimits scan_limits(const System& s) const {
     const FluidSet<D>& f = s.fluid;
-    const Real v2 = norm2(f.v[i]);
+    return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), s.cfg.max_density_deviation,
+            c_max_ * c_max_};
+  }
+  SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {
+    const Real v2 = norm2(l.v[i]);
     scan.vmax2 = std::max(scan.vmax2, v2);
-    scan.amax2 = std::max(scan.amax2, norm2(f.a[i]));
-    const Real dev = std::abs(f.rho[i] / eos_[f.phase[i]].rho0 - 1);
-    bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(f.x[i]));
-    ok = ok && dev <= s.cfg.max_density_deviation && v2 <= c_max_ * c_max_;
+    scan.amax2 = std::max(scan.amax2, norm2(l.a[i]));
+    const Real dev = std::abs(l.rho[i] / l.eos[l.phase[i]].rho0 - 1);
+    bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(l.x[i]));
+    ok = ok && dev <= l.max_dev && v2 <= l.vlimit2;
     if (!ok) scan.first_bad = std::min(scan.first_bad, i);
   }
+  // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
+  // step. (Fusing it into the force pass's finishing step saved a parallel region but made
+  // the force pass's pair loop 30 % slower with g++ 12: measured, dropped.)
+  StepScan kick_and_scan(System& s, Real kick) {
+    StepScan out;
+    const ScanLimits lim = scan_limits(s);
+    VecD* v = s.fluid.v.data();
+    const std::size_t n = s.fluid.size();
+    #pragma omp parallel
+    {
+      StepScan mine;
+      #pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (kick != 0) v[i] += kick * lim.a[i];
+        scan_particle(lim, i, mine);
+      }
+      merge_scan(mine, out);
+    }
+    return out;
+  }
+
   // Maxima and the smallest index do not depend on the order of merging.
   static void merge_scan(const StepScan& mine, StepScan& all) {
     #pragma omp critical(sphase_step_scan)

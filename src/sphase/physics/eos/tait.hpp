@@ -16,7 +16,7 @@ struct TaitEos {
   Real p0;          // reference pressure p0 = ρ0 c² / γ, shared by all phases [Pa]
   Real p_background;  // background pressure added to every phase [Pa]
 
-  Real pressure(Real rho) const {
+  SPHASE_INLINE Real pressure(Real rho) const {
     const Real x = rho / rho0;
     if (gamma == 7) {  // the liquid exponent: by multiplication, pow() is the slow path
       const Real x2 = x * x;
