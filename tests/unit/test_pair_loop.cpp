@@ -13,28 +13,16 @@
 #include "sphase/engine/solver.hpp"
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/kernels/kernels.hpp"
+#include "wcsph_test_support.hpp"
 
 using namespace sphase;
+using namespace sphase::test_support;
 
 namespace {
 
-double dw2(double r, double h) {
-  const double q = r / h;
-  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * (-5.0 * q * std::pow(1 - q / 2, 3)) / h;
-}
-
 SimulationConfig periodic_two_phase(double dx) {
-  SimulationConfig c;
-  c.dim = 2;
-  c.domain_min = {0, 0};
-  c.domain_max = {1, 1};
+  SimulationConfig c = two_phase_open_box(dx);
   for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
-  c.dx = dx;
-  c.h_over_dx = 1.5;
-  c.phases = {{"water", 1000, 1e-3, 7}, {"air", 1.2, 1.8e-5, 1.4}};
-  c.sound_speed = 20;
-  c.background_pressure = 500;
-  c.gravity = {0, 0};
   return c;
 }
 

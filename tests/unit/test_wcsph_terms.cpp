@@ -8,36 +8,12 @@
 #include "sphase/engine/solver.hpp"
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/kernels/kernels.hpp"
+#include "wcsph_test_support.hpp"
 
 using namespace sphase;
+using namespace sphase::test_support;
 
 namespace {
-
-// Wendland C2 in 2-D written out by hand (paper eq. 2 with the 2-D factor 7/(4π h²)).
-double w2(double r, double h) {
-  const double q = r / h;
-  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
-}
-double dw2(double r, double h) {
-  const double q = r / h;
-  return q >= 2 ? 0 : 7.0 / (4.0 * pi * h * h) * (-5.0 * q * std::pow(1 - q / 2, 3)) / h;
-}
-
-SimulationConfig two_phase_open_box(double dx) {
-  SimulationConfig c;
-  c.dim = 2;
-  c.domain_min = {0, 0};
-  c.domain_max = {1, 1};
-  for (auto& b : c.boundary) b = {BoundaryKind::Open, BoundaryKind::Open};
-  c.dx = dx;
-  c.h_over_dx = 1.5;
-  c.phases = {{"water", 1000, 1e-3, 7}, {"air", 1.2, 1.8e-5, 1.4}};
-  c.reference_phase = 0;
-  c.sound_speed = 20;
-  c.background_pressure = 500;
-  c.gravity = {0, 0};
-  return c;
-}
 
 // 20 × 20 lattice of spacing dx, each point jittered by up to `jitter` dx, phase by `phase_of(i, j)`.
 template <class PhaseOf>
