@@ -111,8 +111,6 @@ struct PairLoopContext {
 
 namespace detail {
 
-template <class T> struct TermSums { using type = typename T::sums; };
-
 template <class Term, class = void> struct WallReadsOf { using type = FieldList<>; };
 template <class Term> struct WallReadsOf<Term, std::void_t<typename Term::wall_reads>> { using type = typename Term::wall_reads; };
 
@@ -124,15 +122,6 @@ concept HasWallPair = requires(const Term& t, const typename Term::Particle& a,
                                const WallView<D, typename WallReadsOf<Term>::type>& wv, const PairGeometry<D>& g) {
   t.wall_pair(a, wv, std::size_t{}, g);
 };
-
-/// Index of the first result in Results... that has quantity Q (sizeof... if none).
-template <class Q, class... Results>
-constexpr std::size_t first_with() {
-  constexpr bool has[] = {Results::template has<Q>..., false};
-  for (std::size_t k = 0; k < sizeof...(Results); ++k)
-    if (has[k]) return k;
-  return sizeof...(Results);
-}
 
 /// A term's sums as seen by fluid–wall pairs: none if it has no wall pair.
 template <class Term, int D>

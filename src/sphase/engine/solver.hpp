@@ -20,6 +20,7 @@
 #include "sphase/engine/particle_system.hpp"
 #include "sphase/engine/schemes/wcsph_hu_adams2006.hpp"
 #include "sphase/engine/solver_state.hpp"
+#include "sphase/kernels/kernels.hpp"
 
 namespace sphase {
 
@@ -31,24 +32,11 @@ class Solver {
 
   /// Builds the particles of `fluid` and `walls` (cases/lattice_fill, or hand-placed in tests)
   /// and evaluates the first accelerations.
-  Solver(const SimulationConfig& cfg, const cases::FluidLattice<D>& fluid, const cases::WallLattice<D>& walls)
-      : s_(cfg), scheme_(cfg, s_.kernel) {
-    SPHASE_REQUIRE(cfg.dim == D, "internal: dimension mismatch");
-    setup_box();
-    enable_fields();
-    build_particles(fluid, walls);
-    scheme_.evaluate(s_);
-    s_.dt = scheme_.time_step(s_, scheme_.scan(s_));
-    s_.dt_initial = s_.dt;
-  }
+  Solver(const SimulationConfig& cfg, const cases::FluidLattice<D>& fluid, const cases::WallLattice<D>& walls);
 
   /// Advances the state by one time step of the current size; then chooses the next step and
   /// checks stability.
-  void step() {
-    const StepScan scan = scheme_.step(s_);
-    s_.dt = scheme_.time_step(s_, scan);  // before the check: a step clipped to an output time is not a collapse
-    check_stability(scan);
-  }
+  void step();
 
   /// The fluid fields a run of `cfg` holds: the scheme's and those the case writes.
   static FieldMask fluid_fields(const SimulationConfig& cfg) {
@@ -78,9 +66,9 @@ class Solver {
   VecD gravity_now() const { return scheme_.gravity_at(s_.time); }
 
   /// Recomputes density, pressure, wall fields and accelerations at the current positions.
-  void evaluate() { scheme_.evaluate(s_); }
+  void evaluate();
   /// dρ/dt of the continuity form at the current positions and velocities (into drho).
-  void compute_density_rate() { scheme_.density_rate(s_); }
+  void compute_density_rate();
 
   // ---- Particles that come and go (phase change). Both mark the lists stale and re-evaluate
   // at once, so that the state is consistent for output, checkpoints and the next step.
@@ -92,15 +80,10 @@ class Solver {
     const std::size_t first = s_.fluid.insert_copies(from, k);
     for (std::size_t i = first; i < first + k; ++i) edit(i);
     s_.lists_built = false;
-    scheme_.evaluate(s_);
+    evaluate();
   }
   /// Removes the fluid particles with remove[i] != 0.
-  void remove_particles(const std::vector<std::uint8_t>& remove) {
-    s_.fluid.remove_marked(remove);
-    SPHASE_REQUIRE(s_.fluid.size() > 0, "every fluid particle was removed");
-    s_.lists_built = false;
-    scheme_.evaluate(s_);
-  }
+  void remove_particles(const std::vector<std::uint8_t>& remove);
 
   // ---- Checkpoint and restart. state() copies what decides the continuation; restore() puts it
   // back and rebuilds the cell and neighbour lists from the positions they were last built from,
@@ -286,14 +269,58 @@ class Solver {
   Scheme scheme_;
 };
 
+
+// The members that run the scheme's passes are defined out of the class, so that the
+// instantiations of the built-in solvers are compiled once (engine/solver_instances_*.cpp)
+// instead of in every file that runs a solver.
+
+template <int D, class Kernel, class Scheme>
+Solver<D, Kernel, Scheme>::Solver(const SimulationConfig& cfg, const cases::FluidLattice<D>& fluid,
+                                  const cases::WallLattice<D>& walls)
+    : s_(cfg), scheme_(cfg, s_.kernel) {
+  SPHASE_REQUIRE(cfg.dim == D, "internal: dimension mismatch");
+  setup_box();
+  enable_fields();
+  build_particles(fluid, walls);
+  scheme_.evaluate(s_);
+  s_.dt = scheme_.time_step(s_, scheme_.scan(s_));
+  s_.dt_initial = s_.dt;
+}
+
+template <int D, class Kernel, class Scheme>
+void Solver<D, Kernel, Scheme>::step() {
+  const StepScan scan = scheme_.step(s_);
+  s_.dt = scheme_.time_step(s_, scan);  // before the check: a step clipped to an output time is not a collapse
+  check_stability(scan);
+}
+
+template <int D, class Kernel, class Scheme>
+void Solver<D, Kernel, Scheme>::evaluate() {
+  scheme_.evaluate(s_);
+}
+
+template <int D, class Kernel, class Scheme>
+void Solver<D, Kernel, Scheme>::compute_density_rate() {
+  scheme_.density_rate(s_);
+}
+
+template <int D, class Kernel, class Scheme>
+void Solver<D, Kernel, Scheme>::remove_particles(const std::vector<std::uint8_t>& remove) {
+  s_.fluid.remove_marked(remove);
+  SPHASE_REQUIRE(s_.fluid.size() > 0, "every fluid particle was removed");
+  s_.lists_built = false;
+  evaluate();
+}
+
 /// The Hu & Adams WCSPH solver.
 template <int D, class Kernel>
 using WcsphSolver = Solver<D, Kernel, WcsphHuAdams2006<D, Kernel>>;
 
-/// Builds a solver for the case's regions and walls.
-template <int D, class Kernel>
-std::unique_ptr<WcsphSolver<D, Kernel>> make_solver(const SimulationConfig& cfg) {
-  return std::make_unique<WcsphSolver<D, Kernel>>(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
-}
+extern template class Solver<2, WendlandC2<2>, WcsphHuAdams2006<2, WendlandC2<2>>>;
+extern template class Solver<2, WendlandC4<2>, WcsphHuAdams2006<2, WendlandC4<2>>>;
+extern template class Solver<2, CubicSpline<2>, WcsphHuAdams2006<2, CubicSpline<2>>>;
+extern template class Solver<3, WendlandC2<3>, WcsphHuAdams2006<3, WendlandC2<3>>>;
+extern template class Solver<3, WendlandC4<3>, WcsphHuAdams2006<3, WendlandC4<3>>>;
+extern template class Solver<3, CubicSpline<3>, WcsphHuAdams2006<3, CubicSpline<3>>>;
 
 }  // namespace sphase

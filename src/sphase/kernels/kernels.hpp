@@ -51,7 +51,7 @@ struct WendlandC2 {
   }
   /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch (q is
   /// clamped to 2, where both vanish): for loops over lists that include a skin.
-  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+  SPHASE_INLINE void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
     const Real q = clamp_to_2(r * inv_h);
     const Real t = 1 - 0.5 * q, t3 = t * t * t;
     w = alpha * t3 * t * (2 * q + 1);
@@ -89,7 +89,7 @@ struct WendlandC4 {
     return -14.0 / 3.0 * alpha * (1 + 2.5 * q) * t2 * t2 * t * inv_h * inv_h;
   }
   /// W and (dW/dr)/r together, both 0 at and beyond the support, without a branch.
-  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+  SPHASE_INLINE void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
     const Real q = clamp_to_2(r * inv_h);
     const Real t = 1 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
     w = alpha * t5 * t * (35.0 / 12.0 * q * q + 3 * q + 1);
@@ -129,7 +129,7 @@ struct CubicSpline {
     return -0.75 * alpha * t * t * inv_h / r;
   }
   /// W and (dW/dr)/r together, both 0 at and beyond the support.
-  void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
+  SPHASE_INLINE void value_and_derivative_over_r(Real r, Real& w, Real& f_over_r) const {
     w = value(r);
     f_over_r = derivative_over_r(r);
   }

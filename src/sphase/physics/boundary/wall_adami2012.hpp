@@ -54,7 +54,7 @@ struct WallAdami2012 {
     bool per_phase;
 
     struct Particle { Real p, rho; Vec<D> v; std::size_t slot; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i), f.template get<fluid_field::v>(i),
               1 + static_cast<std::size_t>(f.template get<fluid_field::phase>(i))};
     }

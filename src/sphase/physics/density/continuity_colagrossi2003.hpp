@@ -9,7 +9,7 @@ namespace sphase {
 struct ContinuityColagrossi2003 {
   /// Σ_b contribution without the leading ρ_a (multiplied in once per particle).
   template <int D>
-  static Real pair(const Vec<D>& u_ab, const Vec<D>& grad_w, Real vol_b) {
+  SPHASE_INLINE static Real pair(const Vec<D>& u_ab, const Vec<D>& grad_w, Real vol_b) {
     return dot(u_ab, grad_w) * vol_b;
   }
 
@@ -22,16 +22,16 @@ struct ContinuityColagrossi2003 {
     using sums = SumList<sum::velocity_divergence>;
 
     struct Particle { Vec<D> v; Real vol; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i)};
     }
-    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> grad = g.grad();
       const Vec<D> uab = a.v - b.v;
       return {Sums<D, sums>(ContinuityColagrossi2003::pair(uab, grad, b.vol)),
               Sums<D, sums>(ContinuityColagrossi2003::pair(uab, grad, a.vol))};
     }
-    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       return Sums<D, sums>(ContinuityColagrossi2003::pair(Vec<D>(a.v - w.template get<wall_field::v_wall>(k)), g.grad(),
                                                              w.template get<wall_field::vol>(k)));
     }

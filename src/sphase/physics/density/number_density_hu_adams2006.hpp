@@ -9,7 +9,7 @@ namespace sphase {
 
 struct NumberDensityHuAdams2006 {
   /// Accumulates the number density; the caller adds the self term W(0).
-  static Real pair(Real w_ab) { return w_ab; }
+  SPHASE_INLINE static Real pair(Real w_ab) { return w_ab; }
   static Real density(Real mass, Real number_density) { return mass * number_density; }
   static Real volume(Real number_density) { return 1 / number_density; }
 
@@ -21,13 +21,13 @@ struct NumberDensityHuAdams2006 {
     Real w_self;  // W(0) [1/m^D]
 
     struct Particle {};
-    Particle particle(const FluidView<D, reads>&, std::size_t) const { return {}; }
-    Sums<D, sums> self(const Particle&) const { return Sums<D, sums>(NumberDensityHuAdams2006::pair(w_self)); }
-    PairSums<D, sums> pair(const Particle&, const Particle&, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>&, std::size_t) const { return {}; }
+    SPHASE_INLINE Sums<D, sums> self(const Particle&) const { return Sums<D, sums>(NumberDensityHuAdams2006::pair(w_self)); }
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle&, const Particle&, const PairGeometry<D>& g) const {
       const Real w = NumberDensityHuAdams2006::pair(g.w);
       return {Sums<D, sums>(w), Sums<D, sums>(w)};
     }
-    Sums<D, sums> wall_pair(const Particle&, const WallView<D, FieldList<>>&, std::size_t, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle&, const WallView<D, FieldList<>>&, std::size_t, const PairGeometry<D>& g) const {
       return Sums<D, sums>(NumberDensityHuAdams2006::pair(g.w));
     }
   };

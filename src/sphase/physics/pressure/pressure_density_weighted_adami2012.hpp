@@ -13,12 +13,12 @@
 namespace sphase {
 
 struct PressureDensityWeightedAdami2012 {
-  static Real interparticle_pressure(Real p_a, Real rho_a, Real p_b, Real rho_b) {
+  SPHASE_INLINE static Real interparticle_pressure(Real p_a, Real rho_a, Real p_b, Real rho_b) {
     return (rho_b * p_a + rho_a * p_b) / (rho_a + rho_b);
   }
   /// m_a a_a contribution of the pair (divide the sum by m_a).
   template <int D>
-  static Vec<D> pair_force(Real p_a, Real rho_a, Real vol_a, Real p_b, Real rho_b, Real vol_b,
+  SPHASE_INLINE static Vec<D> pair_force(Real p_a, Real rho_a, Real vol_a, Real p_b, Real rho_b, Real vol_b,
                            const Vec<D>& grad_w) {
     return -((vol_a * vol_a + vol_b * vol_b) * interparticle_pressure(p_a, rho_a, p_b, rho_b)) * grad_w;
   }
@@ -35,15 +35,15 @@ struct PressureDensityWeightedAdami2012 {
     const TaitEos* eos;         // per phase
 
     struct Particle { Real p, rho, vol; std::int32_t phase; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i), f.template get<fluid_field::vol>(i),
               f.template get<fluid_field::phase>(i)};
     }
-    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> f = pair_force(a.p, a.rho, a.vol, b.p, b.rho, b.vol, g.grad());
       return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
-    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
       return Sums<D, sums>(pair_force(a.p, a.rho, a.vol, p_w, eos[a.phase].density(p_w), w.template get<wall_field::vol>(k), g.grad()));
     }

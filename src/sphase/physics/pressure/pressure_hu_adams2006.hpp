@@ -10,7 +10,7 @@ namespace sphase {
 struct PressureHuAdams2006 {
   /// m_a a_a contribution of the pair (divide the sum by m_a).
   template <int D>
-  static Vec<D> pair_force(Real p_a, Real vol_a, Real p_b, Real vol_b, const Vec<D>& grad_w) {
+  SPHASE_INLINE static Vec<D> pair_force(Real p_a, Real vol_a, Real p_b, Real vol_b, const Vec<D>& grad_w) {
     return -(p_a * vol_a * vol_a + p_b * vol_b * vol_b) * grad_w;
   }
 
@@ -25,14 +25,14 @@ struct PressureHuAdams2006 {
     std::size_t phases;
 
     struct Particle { Real p, vol; std::int32_t phase; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       return {f.template get<fluid_field::p>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::phase>(i)};
     }
-    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> f = pair_force(a.p, a.vol, b.p, b.vol, g.grad());
       return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
-    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
       return Sums<D, sums>(pair_force(a.p, a.vol, p_w, w.template get<wall_field::vol>(k), g.grad()));
     }

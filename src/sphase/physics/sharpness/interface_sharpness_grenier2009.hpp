@@ -16,7 +16,7 @@ namespace sphase {
 struct InterfaceSharpnessGrenier2009 {
   /// m_a a_a contribution of a pair of different phases (divide the sum by m_a).
   template <int D>
-  static Vec<D> pair_force(Real epsilon, Real p_a, Real vol_a, Real p_b, Real vol_b, const Vec<D>& grad_w) {
+  SPHASE_INLINE static Vec<D> pair_force(Real epsilon, Real p_a, Real vol_a, Real p_b, Real vol_b, const Vec<D>& grad_w) {
     return -(epsilon * (std::abs(p_a) * vol_a * vol_a + std::abs(p_b) * vol_b * vol_b)) * grad_w;
   }
 
@@ -28,10 +28,10 @@ struct InterfaceSharpnessGrenier2009 {
     Real epsilon;  // [-]
 
     struct Particle { Real p, vol; std::int32_t phase; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       return {f.template get<fluid_field::p>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::phase>(i)};
     }
-    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       // Branch-free: ε is zeroed for pairs of one phase.
       const Real eps = a.phase != b.phase ? epsilon : Real(0);
       const Vec<D> f = pair_force(eps, a.p, a.vol, b.p, b.vol, g.grad());

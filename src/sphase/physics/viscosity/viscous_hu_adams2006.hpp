@@ -15,7 +15,7 @@ struct ViscousHuAdams2006 {
   }
   /// m_a a_a contribution of the pair; r_dwdr = r_ab · ∇_a W_ab, eta2 = (0.01 h)².
   template <int D>
-  static Vec<D> pair_force(Real mu_ab, Real vol_a, Real vol_b, Real r_dot_gradw, Real r2, Real eta2,
+  SPHASE_INLINE static Vec<D> pair_force(Real mu_ab, Real vol_a, Real vol_b, Real r_dot_gradw, Real r2, Real eta2,
                            const Vec<D>& u_ab) {
     return (mu_ab * (vol_a * vol_a + vol_b * vol_b) * r_dot_gradw / (r2 + eta2)) * u_ab;
   }
@@ -33,16 +33,16 @@ struct ViscousHuAdams2006 {
     Real eta2;             // (0.01 h)² [m²]
 
     struct Particle { Vec<D> v; Real vol; const Real* mu_row; std::int32_t phase; };
-    Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
       return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i),
               pair_mu + static_cast<std::size_t>(ph) * phases, ph};
     }
-    PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> f = pair_force(a.mu_row[b.phase], a.vol, b.vol, g.r2 * g.f, g.r2, eta2, Vec<D>(a.v - b.v));
       return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
-    Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       if (!w.template get<wall_field::no_slip>(k)) return {};
       return Sums<D, sums>(pair_force(mu[a.phase], a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
                                          Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))));
