@@ -57,7 +57,7 @@ set_tests_properties(cli_restart_is_bit_identical PROPERTIES LABELS unit TIMEOUT
 add_test(NAME cli_checkpoint_wall_interval
          COMMAND ${CMAKE_COMMAND} -DSPHASE=$<TARGET_FILE:sphase> -DWORK=${CMAKE_BINARY_DIR}/checkpoint_wall
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint_wall.cmake)
-set_tests_properties(cli_checkpoint_wall_interval PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties(cli_checkpoint_wall_interval PROPERTIES LABELS unit TIMEOUT 180 ENVIRONMENT "OMP_NUM_THREADS=1")  # 50 s under the asan preset
 
 # The output-folder rule: no run mixes its files with an earlier run's, and nothing is written
 # before every check has passed.
