@@ -49,6 +49,13 @@ struct FieldInfo {
   std::string_view meaning;
 };
 
+/// Values per particle of a column of T: 1 for scalars, D for Vec<D>.
+template <class T>
+constexpr int components_of() {
+  if constexpr (std::is_arithmetic_v<T>) return 1;
+  else return static_cast<int>(sizeof(T) / sizeof(Real));
+}
+
 /// A set of fields of one particle kind, one bit per field in declaration order.
 using FieldMask = std::uint64_t;
 

@@ -15,6 +15,9 @@ enum class KernelKind { WendlandC2, WendlandC4, CubicSpline };
 enum class DensityMethod { Summation, Continuity };
 enum class PressureTerm { HuAdams2006, DensityWeighted };
 
+/// Most phases a case may define.
+inline constexpr std::size_t kMaxPhases = 8;
+
 struct PhaseConfig {
   std::string name;
   Real density = 1;      // reference density ρ0 [kg/m³]

@@ -24,9 +24,6 @@ inline const char* step_limit_name(StepLimit l) {
 inline constexpr StepLimit kAllStepLimits[] = {StepLimit::Acoustic, StepLimit::Viscous, StepLimit::BodyForce,
                                                StepLimit::Maximum};
 
-/// Most phases a case may define.
-inline constexpr std::size_t kMaxPhases = 8;
-
 template <int D>
 struct SolverState {
   FluidSet<D> fluid;   // enabled columns only; fluid.next_id() is the id of the next new particle

@@ -99,18 +99,11 @@ constexpr Element element_of() {
   else return Element::Float64;
 }
 
-template <class T>
-constexpr int components_of() {
-  if constexpr (std::is_same_v<T, Real>) return 1;
-  else if constexpr (std::is_same_v<T, std::int32_t> || std::is_same_v<T, std::int64_t>) return 1;
-  else return static_cast<int>(sizeof(T) / sizeof(Real));  // Vec<D>
-}
-
 template <class Set>
 void add_arrays(std::vector<ArrayRef>& out, const std::string& group, const Set& set) {
   set.for_each_field([&](const FieldInfo& f, const auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    out.push_back({group, std::string(f.name), element_of<T>(), components_of<T>(), v.size(), v.data()});
+    out.push_back({group, std::string(f.name), element_of<T>(), sphase::components_of<T>(), v.size(), v.data()});
   });
 }
 
@@ -129,7 +122,7 @@ void read_arrays(const CheckpointReader& r, const std::string& group, Set& set, 
   set.resize(n);
   set.for_each_field([&](const FieldInfo& f, auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    r.read(group, std::string(f.name), element_of<T>(), components_of<T>(), n, v.data());
+    r.read(group, std::string(f.name), element_of<T>(), sphase::components_of<T>(), n, v.data());
   });
 }
 

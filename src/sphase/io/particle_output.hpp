@@ -19,18 +19,13 @@ constexpr VtkType vtk_type_of() {
   else if constexpr (std::is_same_v<T, std::int64_t>) return VtkType::Int64;
   else return VtkType::Float64;
 }
-template <class T>
-constexpr int vtk_components_of() {
-  if constexpr (std::is_arithmetic_v<T>) return 1;
-  else return static_cast<int>(sizeof(T) / sizeof(Real));  // Vec<D>
-}
 template <class Set>
 void add_vtk_array(const Set& set, const std::string& output_name, std::vector<VtkArray>& out) {
   bool found = false;
   set.for_each_field([&](const FieldInfo& f, const auto& col) {
     if (f.output.empty() || f.output != output_name) return;
     using T = typename std::decay_t<decltype(col)>::value_type;
-    out.push_back({output_name, vtk_components_of<T>(), vtk_type_of<T>(), col.data()});
+    out.push_back({output_name, components_of<T>(), vtk_type_of<T>(), col.data()});
     found = true;
   });
   SPHASE_REQUIRE(found, "output field '" << output_name << "' is not held by this run");

@@ -179,9 +179,7 @@ class WcsphHuAdams2006 {
       {
         #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
-        rate.run(ctx, terms, [&](std::size_t i, const auto& sum) {
-          drho[i] = rho[i] * sum.template get<sum::velocity_divergence>();
-        });
+        rate.run(ctx, terms, rate_finish(s.fluid));
         #pragma omp for schedule(static) reduction(max : moved2)
         for (std::size_t i = 0; i < n; ++i) {
           rho[i] += dt * drho[i];
@@ -216,7 +214,7 @@ class WcsphHuAdams2006 {
     const std::tuple<Continuity> terms{Continuity{}};
     FluidSet<D>& f = s.fluid;
     #pragma omp parallel
-    rate.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.drho[i] = f.rho[i] * sum.template get<sum::velocity_divergence>(); });
+    rate.run(ctx, terms, rate_finish(f));
   }
 
   /// The end-of-step scan without a kick (after construction or a restore).
@@ -243,6 +241,13 @@ class WcsphHuAdams2006 {
   Real speed_limit() const { return c_max_; }
 
  private:
+  // dρ_a/dt = ρ_a Σ_b u_ab·∇_a W_ab V_b (eq. 11): the rate pass's finishing step.
+  static auto rate_finish(FluidSet<D>& f) {
+    return [rho = f.rho.data(), drho = f.drho.data()](std::size_t i, const auto& sum) {
+      drho[i] = rho[i] * sum.template get<sum::velocity_divergence>();
+    };
+  }
+
   // The passes at the current positions.
   void run_passes(System& s) {
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() { evaluate_with<ForceSrc, ForceTerms...>(s); });

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "sphase/core/pair_term.hpp"
+#include "sphase/core/simulation_config.hpp"
 
 namespace sphase {
 
@@ -50,7 +51,7 @@ struct WallAdami2012 {
   struct Term {
     using Accumulator = WallAdami2012::Accumulator;
     using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::v, fluid_field::phase>;
-    static constexpr std::size_t max_slots = 9;  // all phases + at most 8 phases
+    static constexpr std::size_t max_slots = kMaxPhases + 1;  // all phases + each phase
     bool per_phase;
 
     struct Particle { Real p, rho; Vec<D> v; std::size_t slot; };
