@@ -11,14 +11,28 @@ namespace sphase::cases {
 
 namespace {
 
+template <int D>
+std::vector<std::string> coordinate_names() {
+  return D == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+}
+
+template <int D>
+double evaluate_at(const Expression& e, const Vec<D>& x) {
+  std::array<double, D> at{};
+  for (int d = 0; d < D; ++d) at[d] = x[d];
+  return e(std::span<const double>(at.data(), at.size()));
+}
+
 // A region with its surface expression compiled once.
 template <int D>
 struct CompiledRegion {
   const RegionConfig* region;
   std::optional<Expression> height;
+  std::optional<Expression> temperature;  // initial temperature here, if the region gives one
   std::vector<CompiledRegion> parts;
 
   explicit CompiledRegion(const RegionConfig& r) : region(&r) {
+    if (!r.temperature.empty()) temperature = Expression::parse(r.temperature, coordinate_names<D>());
     if (r.shape == RegionConfig::Shape::Below || r.shape == RegionConfig::Shape::Above) {
       std::vector<std::string> vars{"x"};
       if (D == 3) vars.push_back("y");
@@ -100,15 +114,23 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
   std::vector<CompiledRegion<D>> regions;
   for (const auto& r : cfg.regions) regions.emplace_back(r);
   FluidLattice<D> out;
+  const bool heat = cfg.heat.enabled;
+  const std::optional<Expression> t0 =
+      heat ? std::optional<Expression>(Expression::parse(cfg.heat.initial_temperature, coordinate_names<D>())) : std::nullopt;
   for_each_lattice_point<D>(std::array<long, D>{}, n, [&](const std::array<long, D>& i) {
     Vec<D> x;
     for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
     int phase = -1;
+    const Expression* temperature = heat ? &*t0 : nullptr;
     for (const auto& r : regions)
-      if (r.contains(x)) phase = r.region->phase;
+      if (r.contains(x)) {
+        phase = r.region->phase;
+        if (r.temperature) temperature = &*r.temperature;
+      }
     if (phase >= 0) {
       out.x.push_back(x);
       out.phase.push_back(phase);
+      if (heat) out.temperature.push_back(evaluate_at<D>(*temperature, x));
     }
   });
   return out;
@@ -151,17 +173,22 @@ WallLattice<D> fill_walls(const SimulationConfig& cfg) {
   WallLattice<D> out;
   for_each_lattice_point<D>(lo, hi, [&](const std::array<long, D>& i) {
     bool outside = false, no_slip = false;
+    int thermal_side = -1, thermal_rank = -1;
     for (int d = 0; d < D; ++d) {
       const int side = i[d] < 0 ? 0 : (i[d] >= n[d] ? 1 : -1);
       if (side < 0) continue;
       outside = true;
       if (cfg.boundary[d][side] == BoundaryKind::NoSlip) no_slip = true;
+      const auto kind = cfg.heat.walls[d][side].kind;
+      const int rank = kind == ThermalWallConfig::Kind::Temperature ? 2 : (kind == ThermalWallConfig::Kind::HeatFlux ? 1 : 0);
+      if (rank > thermal_rank) { thermal_rank = rank; thermal_side = 2 * d + side; }
     }
     if (!outside) return;
     Vec<D> x;
     for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
     out.x.push_back(x);
     out.no_slip.push_back(no_slip ? 1 : 0);
+    out.thermal_side.push_back(thermal_side);
   });
   return out;
 }

@@ -14,19 +14,26 @@ template <int D>
 struct FluidLattice {
   std::vector<Vec<D>> x;
   std::vector<std::int32_t> phase;
+  std::vector<Real> temperature;  // initial temperature (heat transfer only; else empty) [K]
 };
 
 template <int D>
 struct WallLattice {
   std::vector<Vec<D>> x;
   std::vector<std::int32_t> no_slip;
+  // Wall side whose thermal condition the particle carries, 2 axis + (0 min, 1 max): of the
+  // sides it lies outside of, a fixed-temperature side before a fixed-flux side before an
+  // adiabatic one (corners of a heated cavity belong to the isothermal wall).
+  std::vector<std::int32_t> thermal_side;
 };
 
 /// Number of lattice points along each axis; the domain must be a whole number of spacings.
 template <int D>
 std::array<long, D> lattice_counts(const SimulationConfig& cfg);
 
-/// Lattice points lo + (i + ½) dx inside the domain that lie in some region, with their phase.
+/// Lattice points lo + (i + ½) dx inside the domain that lie in some region, with their phase
+/// (the last region containing the point) and, with heat transfer, their initial temperature
+/// (the last region containing the point that gives one, else heat.initial_temperature).
 /// Ctrl-C or SIGTERM during the fill throws InterruptedError.
 template <int D>
 FluidLattice<D> fill_fluid(const SimulationConfig& cfg);

@@ -30,6 +30,10 @@ namespace sphase {
   X(vol, Real, "m^3", "volume", "particle volume V = m/rho = 1/sum_b W_ab")                      \
   X(p, Real, "Pa", "pressure", "pressure")                                                       \
   X(phase, std::int32_t, "-", "phase", "phase index into the case's phase list")                 \
+  /* heat transfer */                                                                            \
+  X(T, Real, "K", "temperature", "temperature")                                                  \
+  X(H, Real, "J/kg", "enthalpy", "specific enthalpy (c T without phase change)")                 \
+  X(dHdt, Real, "W/kg", "heating_rate", "rate of the specific enthalpy (conduction)")            \
   X(id, std::int64_t, "-", "id", "particle identifier, unique over the run and its restarts")
 
 #define SPHASE_WALL_FIELDS(X)                                                                    \
@@ -39,6 +43,11 @@ namespace sphase {
   X(p, Real, "Pa", "pressure", "pressure extrapolated from the fluid (Adami et al. 2012)")      \
   X(v_ghost, VecD, "m/s", "ghost_velocity", "velocity used in the viscous term (no-slip: 2 v_wall - extrapolated fluid velocity)") \
   X(no_slip, std::int32_t, "-", "no_slip", "1: no-slip wall, 0: free-slip wall")                 \
+  /* heat transfer */                                                                            \
+  X(T, Real, "K", "temperature", "wall temperature: fixed, or on adiabatic and fixed-flux sides the exchange-weighted fluid temperature") \
+  X(q, Real, "W/m^2", "heat_flux", "heat flux into the fluid (fixed-flux sides)")               \
+  X(n_in, VecD, "-", "", "unit normal of the wall side into the fluid")                          \
+  X(thermal_side, std::int32_t, "-", "", "side whose thermal condition the particle carries: 2 axis + (0 min, 1 max); -1 none") \
   X(id, std::int64_t, "-", "", "particle identifier")
 
 /// Field metadata passed to visitors.

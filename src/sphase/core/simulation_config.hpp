@@ -23,6 +23,31 @@ struct PhaseConfig {
   Real density = 1;      // reference density ρ0 [kg/m³]
   Real viscosity = 0;    // dynamic viscosity μ [Pa s]
   Real gamma = 7;        // Tait exponent [-]
+  // Heat transfer (used when the case has a [heat] table).
+  Real conductivity = 0;   // thermal conductivity k [W/(m K)]
+  Real heat_capacity = 1;  // specific heat c [J/(kg K)]
+  Real expansion = 0;      // thermal expansion coefficient β [1/K]
+};
+
+/// Thermal condition of one wall side (beside its flow condition).
+struct ThermalWallConfig {
+  enum class Kind { Adiabatic, Temperature, HeatFlux };
+  Kind kind = Kind::Adiabatic;
+  std::string temperature;  // Temperature: a number or an expression of x, y, z, t [K]
+  Real heat_flux = 0;       // HeatFlux: heat flux into the fluid [W/m²]
+};
+
+/// Heat transfer: conduction (paper eq. 19), thermal walls, buoyancy.
+struct HeatConfig {
+  enum class Buoyancy { None, Boussinesq, ReferenceDensity };
+  bool enabled = false;
+  Buoyancy buoyancy = Buoyancy::None;
+  Real reference_temperature = 0;      // T_ref of the buoyancy terms [K]
+  std::string initial_temperature = "0";  // a number or an expression of x, y, z [K]
+  bool conduction_only = false;        // particles do not move: only the heat equation (solids)
+  bool weight = true;                  // Boussinesq: keep the uniform weight g in the momentum equation
+  Real rayleigh = 0, prandtl = 0;      // > 0: the case is in the non-dimensional form of eqs. 37-40
+  std::array<std::array<ThermalWallConfig, 2>, 3> walls{};  // [axis][0 = min side, 1 = max side]
 };
 
 /// A region of the domain filled with one phase; later regions override earlier ones.
@@ -35,6 +60,7 @@ struct RegionConfig {
   Real radius = 0;                     // Ball [m]
   std::string height;                  // Below/Above: vertical coordinate of the surface, f(x) or f(x, y)
   std::vector<RegionConfig> parts;     // Union
+  std::string temperature;             // initial temperature here (a number or an expression of x, y, z); "": the default [K]
 };
 
 struct SimulationConfig {
@@ -55,6 +81,7 @@ struct SimulationConfig {
   Real sound_speed = 0;          // sound speed of the reference phase [m/s] (sets p0)
   Real background_pressure = 0;  // [Pa]
   Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
+  HeatConfig heat;
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]
@@ -64,6 +91,8 @@ struct SimulationConfig {
 
   Real t_end = 1;
   Real cfl = 0.25, viscous_factor = 0.125, force_factor = 0.25;
+  Real thermal_factor = 0.125;     // thermal limit dt <= factor · ρ c h² / k [-]
+  Real steady_tolerance = 0;       // > 0: end the run at a steady state (run/steady_state.hpp) [1/s]
   Real dt_max = 0;                 // 0: no limit [s]
   long max_steps = 0;              // 0: no limit
   Real damping_until = 0;          // settling: add −damping_rate·u to the acceleration while t < this [s]

@@ -216,6 +216,14 @@ class Solver {
       f.p[i] = eos[ph].pressure(f.rho[i]);
       f.id[i] = static_cast<std::int64_t>(i);
     }
+    if (cfg.heat.enabled) {
+      SPHASE_REQUIRE(lattice.temperature.size() == lattice.x.size(), "internal: no initial temperatures");
+      for (std::size_t i = 0; i < lattice.x.size(); ++i) {
+        f.T[i] = lattice.temperature[i];
+        f.H[i] = cfg.phases[f.phase[i]].heat_capacity * f.T[i];  // H = c T (no phase change)
+        f.dHdt[i] = 0;
+      }
+    }
     f.set_next_id(static_cast<std::int64_t>(lattice.x.size()));
     WallSet<D>& w = s_.walls;
     w.resize(wl.x.size());
@@ -227,6 +235,11 @@ class Solver {
       w.p[i] = cfg.background_pressure;
       w.no_slip[i] = wl.no_slip[i];
       w.id[i] = static_cast<std::int64_t>(i);
+      if (cfg.heat.enabled) {
+        w.thermal_side[i] = wl.thermal_side[i];
+        for (int d = 0; d < D; ++d) w.n_in[i][d] = 0;
+        if (wl.thermal_side[i] >= 0) w.n_in[i][wl.thermal_side[i] / 2] = wl.thermal_side[i] % 2 == 0 ? 1 : -1;
+      }
     }
     w.set_next_id(static_cast<std::int64_t>(wl.x.size()));
     w.reorder(s_.wall_cells.build(w.x));
@@ -282,6 +295,7 @@ Solver<D, Kernel, Scheme>::Solver(const SimulationConfig& cfg, const cases::Flui
   setup_box();
   enable_fields();
   build_particles(fluid, walls);
+  scheme_.start(s_);
   scheme_.evaluate(s_);
   s_.dt = scheme_.time_step(s_, scheme_.scan(s_));
   s_.dt_initial = s_.dt;

@@ -1,7 +1,9 @@
 #include "sphase/io/case_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <system_error>
 
@@ -31,6 +33,30 @@ std::string num(double v) {
   return buf;
 }
 
+std::string full_precision(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::vector<std::string> coordinate_names(int dim) {
+  return dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+}
+
+/// A temperature given as a number or as an expression of `vars` (a string), as the text the
+/// expression compiler takes; "" if the key is absent.
+std::string temperature_text(Table& t, const std::string& key, const std::vector<std::string>& vars) {
+  if (!t.has(key)) return "";
+  if (!t.is_string(key)) return full_precision(t.real(key));
+  const std::string text = t.string(key);
+  try {
+    (void)cases::Expression::parse(text, vars);
+  } catch (const Error& e) {
+    t.fail(key, e.what());
+  }
+  return text;
+}
+
 // Horizontal coordinates of the lattice columns (x, and y in 3-D), where surfaces are evaluated.
 struct LatticeColumns {
   std::vector<double> x, y;
@@ -54,13 +80,16 @@ void check_finite_surface(Table& t, const std::string& text, int dim, const Latt
 }
 
 RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& phase_index, bool is_part,
-                         const LatticeColumns& cols) {
+                         const LatticeColumns& cols, bool heat) {
   RegionConfig r;
   if (!is_part) {
     std::vector<std::string> names;
     for (const auto& [n, i] : phase_index) names.push_back(n);
     const std::string ph = t.choice("phase", names);
     r.phase = phase_index.at(ph);
+    if (heat) r.temperature = temperature_text(t, "temperature", coordinate_names(dim));
+    else if (t.has("temperature"))
+      t.fail("temperature", "an initial temperature needs heat transfer: add a [heat] table (docs/case-format.md)");
   }
   const std::string shape = t.choice("shape", {"box", "ball", "below", "above", "union"});
   const auto n = static_cast<std::size_t>(dim);
@@ -87,7 +116,7 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
     check_finite_surface(t, r.height, dim, cols);
   } else {
     r.shape = RegionConfig::Shape::Union;
-    for (Table part : t.array_of_tables("part")) r.parts.push_back(read_region(part, dim, phase_index, true, cols));
+    for (Table part : t.array_of_tables("part")) r.parts.push_back(read_region(part, dim, phase_index, true, cols, heat));
     if (r.parts.empty()) t.fail("part", "a union needs at least one [[region.part]] table");
   }
   return r;
@@ -200,6 +229,20 @@ void check_run_length(const SimulationConfig& c, Table& time, std::optional<Tabl
     dt0 = c.force_factor * std::sqrt(h / g);
     limit = "body-force limit sqrt(h / g), set by body_force.gravity";
   }
+  if (c.heat.enabled) {
+    double diffusion_time = std::numeric_limits<double>::infinity();  // min rho c / k
+    std::size_t kk = 0;
+    for (std::size_t k = 0; k < c.phases.size(); ++k)
+      if (c.phases[k].conductivity > 0 && c.phases[k].density * c.phases[k].heat_capacity / c.phases[k].conductivity < diffusion_time) {
+        diffusion_time = c.phases[k].density * c.phases[k].heat_capacity / c.phases[k].conductivity;
+        kk = k;
+      }
+    const double dth = c.thermal_factor * h * h * diffusion_time;
+    if (c.heat.conduction_only || dth < dt0) {
+      dt0 = dth;
+      limit = "thermal limit rho c h^2 / k, set by " + phases[kk].path() + ".conductivity";
+    }
+  }
   if (c.dt_max > 0 && c.dt_max < dt0) {
     dt0 = c.dt_max;
     limit = "time.max_dt";
@@ -259,6 +302,101 @@ void check_memory(const SimulationConfig& c, const LatticeSize& lattice, Table& 
                                             num(walls) + " wall particles at about " + num(per_particle / 1000) +
                                             " kB each), but this process can allocate about " + num(lim.bytes / 1e9) +
                                             " GB (" + lim.source + "); use fewer particles");
+}
+
+/// The [heat] table, the thermal wall conditions [domain.thermal] and the non-dimensional form.
+void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table>& heat, std::optional<Table>& nondim,
+               std::optional<Table>& body_force, std::vector<Table>& phase_tables) {
+  std::optional<Table> walls = dom.optional_table("thermal");
+  if (!heat) {
+    if (walls) dom.fail("thermal", "thermal wall conditions need heat transfer: add a [heat] table (docs/case-format.md)");
+    return;
+  }
+  (void)root;
+  HeatConfig& h = c.heat;
+  h.enabled = true;
+  const std::string b = heat->choice("buoyancy", {"none", "boussinesq", "reference_density"}, std::string("none"));
+  h.buoyancy = b == "boussinesq" ? HeatConfig::Buoyancy::Boussinesq
+                                 : (b == "reference_density" ? HeatConfig::Buoyancy::ReferenceDensity : HeatConfig::Buoyancy::None);
+  h.reference_temperature = heat->real("reference_temperature", 0.0);
+  h.initial_temperature = temperature_text(*heat, "initial_temperature", coordinate_names(c.dim));
+  if (h.initial_temperature.empty()) h.initial_temperature = full_precision(h.reference_temperature);
+  h.conduction_only = heat->boolean("conduction_only", false);
+  if (heat->has("weight") && h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
+    heat->fail("weight", "applies to buoyancy = \"boussinesq\" only");
+  h.weight = heat->boolean("weight", true);
+  if (h.conduction_only && h.buoyancy != HeatConfig::Buoyancy::None)
+    heat->fail("buoyancy", "a conduction-only case has no flow: remove buoyancy or conduction_only");
+
+  if (nondim) {
+    // Paper eqs. 37-40: lengths in units of L (the domain's extent along the vertical axis),
+    // temperature T* = (T - T_c)/(T_h - T_c), a = k/(rho c) = 1, nu = Pr, g beta Delta T = Ra Pr / L^3.
+    h.rayleigh = nondim->real("rayleigh", {}, Range::positive());
+    h.prandtl = nondim->real("prandtl", {}, Range::positive());
+    if (c.phases.size() != 1)
+      phase_tables[1].fail("name", "heat.nondimensional describes one fluid: the case defines " +
+                                       std::to_string(c.phases.size()) + " phases");
+    if (h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
+      heat->fail("buoyancy", "heat.nondimensional is the Boussinesq form of eqs. 37-40: set buoyancy = \"boussinesq\"");
+    if (heat->has("weight")) heat->fail("weight", "the non-dimensional form (eq. 38) has no weight term; remove the key");
+    if (body_force && body_force->has("gravity"))
+      body_force->fail("gravity", "is set by heat.nondimensional (Ra Pr along -y in 2-D, -z in 3-D); remove it");
+    h.weight = false;
+    PhaseConfig& p = c.phases[0];
+    p.heat_capacity = 1;
+    p.conductivity = p.density;      // a = 1
+    p.viscosity = h.prandtl * p.density;  // nu = Pr
+    p.expansion = 1;                 // Delta T = 1
+    const int up = c.dim - 1;
+    const double L = c.domain_max[up] - c.domain_min[up];
+    c.gravity.assign(static_cast<std::size_t>(c.dim), 0.0);
+    c.gravity[up] = -h.rayleigh * h.prandtl / (L * L * L);
+  }
+  if (h.buoyancy == HeatConfig::Buoyancy::Boussinesq && !h.weight) c.hydrostatic_start = false;
+
+  bool any_k = false;
+  for (const auto& p : c.phases) any_k = any_k || p.conductivity > 0;
+  if (h.conduction_only && !any_k)
+    phase_tables[0].fail("conductivity", "a conduction-only case needs a phase with a conductivity above 0");
+
+  // Thermal wall conditions, per wall side.
+  const char* sides[] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  for (int d = 0; d < c.dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      const std::string key = sides[2 * d + side];
+      if (!walls || !walls->has(key)) continue;
+      const BoundaryKind flow = c.boundary[d][side];
+      if (flow == BoundaryKind::Periodic)
+        walls->fail(key, "this side is periodic (domain.boundary." + key + "): the temperature is periodic too; remove the key");
+      if (flow == BoundaryKind::Open)
+        walls->fail(key, "this side is open (domain.boundary." + key + "): it has no wall particles to carry a thermal condition");
+      ThermalWallConfig& w = h.walls[d][side];
+      if (walls->is_string(key)) {
+        (void)walls->choice(key, {"adiabatic"});
+        w.kind = ThermalWallConfig::Kind::Adiabatic;
+      } else if (walls->is_table(key)) {
+        Table t = walls->table(key);
+        const bool has_t = t.has("temperature"), has_q = t.has("heat_flux");
+        if (has_t == has_q)
+          walls->fail(key, "give exactly one of {temperature = T or \"expression of x, y[, z], t\"} or {heat_flux = q (W/m^2 into the fluid)}");
+        if (has_t) {
+          w.kind = ThermalWallConfig::Kind::Temperature;
+          std::vector<std::string> vars = coordinate_names(c.dim);
+          vars.push_back("t");
+          w.temperature = temperature_text(t, "temperature", vars);
+        } else {
+          w.kind = ThermalWallConfig::Kind::HeatFlux;
+          w.heat_flux = t.real("heat_flux");
+        }
+      } else {
+        walls->fail(key, "must be \"adiabatic\", {temperature = ...} or {heat_flux = ...}");
+      }
+    }
+  if (walls)
+    for (int d = c.dim; d < 3; ++d)
+      for (int side = 0; side < 2; ++side)
+        if (walls->has(sides[2 * d + side]))
+          walls->fail(sides[2 * d + side], "a " + std::to_string(c.dim) + "-D case has no such side");
 }
 
 }  // namespace
@@ -327,6 +465,11 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.pressure_term = pterm == "hu_adams2006" ? PressureTerm::HuAdams2006 : PressureTerm::DensityWeighted;
   c.neighbor_skin = part.real("neighbor_skin", 0.15, Range::between(0.0, 1.0));
 
+  // Heat transfer is on when the case has a [heat] table (read below, after the phases).
+  std::optional<Table> heat = root.optional_table("heat");
+  std::optional<Table> nondim = heat ? heat->optional_table("nondimensional") : std::nullopt;
+  const char* thermal_keys[] = {"conductivity", "heat_capacity", "thermal_expansion"};
+
   // Phases, in file order.
   std::map<std::string, int> phase_index;
   std::vector<Table> phase_tables = root.array_of_tables("phase");
@@ -340,6 +483,18 @@ SimulationConfig read_case(CaseDocument& doc) {
     if (kin) p.viscosity = ph.real("kinematic_viscosity", {}, Range::non_negative()) * p.density;
     else p.viscosity = ph.real("viscosity", 0.0, Range::non_negative());
     p.gamma = ph.real("gamma", 7.0, Range::at_least(1.0));
+    if (heat && !nondim) {
+      p.conductivity = ph.real("conductivity", {}, Range::non_negative());
+      p.heat_capacity = ph.real("heat_capacity", {}, Range::positive());
+      p.expansion = ph.real("thermal_expansion", 0.0);
+    } else if (nondim) {
+      for (const char* k : {"conductivity", "heat_capacity", "thermal_expansion", "viscosity", "kinematic_viscosity"})
+        if (ph.has(k))
+          ph.fail(k, "is set by heat.nondimensional (Ra, Pr: paper eqs. 37-40, with a = 1, nu = Pr, beta = 1); remove it");
+    } else {
+      for (const char* k : thermal_keys)
+        if (ph.has(k)) ph.fail(k, "is used only with heat transfer: add a [heat] table (docs/case-format.md)");
+    }
     phase_index[p.name] = static_cast<int>(c.phases.size());
     c.phases.push_back(p);
   }
@@ -349,16 +504,22 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (c.phases.empty()) root.fail("phase", "at least one [[phase]] table is required");
   SPHASE_REQUIRE(c.phases.size() < 256, "too many phases");
 
-  // Equation of state.
-  Table eos = root.table("eos");
-  c.sound_speed = eos.real("sound_speed", {}, Range::positive());
+  // Equation of state (not needed by a conduction-only case, whose particles do not move).
+  const bool still = heat && heat->boolean("conduction_only", false);
+  const bool has_eos = !still || root.has("eos");
+  Table eos = has_eos ? root.table("eos") : root;
+  c.sound_speed = has_eos ? eos.real("sound_speed", {}, Range::positive()) : 1.0;
   int densest = 0;
   for (std::size_t i = 0; i < c.phases.size(); ++i)
     if (c.phases[i].density > c.phases[densest].density) densest = static_cast<int>(i);
   std::vector<std::string> names;
   for (const auto& p : c.phases) names.push_back(p.name);
-  c.reference_phase = phase_index.at(eos.choice("reference_phase", names, c.phases[densest].name));
-  c.background_pressure = eos.real("background_pressure", 0.0, Range::non_negative());
+  if (has_eos) {
+    c.reference_phase = phase_index.at(eos.choice("reference_phase", names, c.phases[densest].name));
+    c.background_pressure = eos.real("background_pressure", 0.0, Range::non_negative());
+  } else {
+    c.reference_phase = densest;
+  }
 
   // Interfaces between phases.
   if (auto itf = root.optional_table("interface")) {
@@ -386,13 +547,15 @@ SimulationConfig read_case(CaseDocument& doc) {
     c.gravity.assign(n, 0.0);
   }
 
+  read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
+
   // Regions.
   const auto lattice = lattice_size(c, part, has_spacing);
   LatticeColumns cols;
   for (long i = 0; i < lattice.n[0]; ++i) cols.x.push_back(c.domain_min[0] + (static_cast<double>(i) + 0.5) * c.dx);
   if (c.dim == 3)
     for (long j = 0; j < lattice.n[1]; ++j) cols.y.push_back(c.domain_min[1] + (static_cast<double>(j) + 0.5) * c.dx);
-  for (Table r : root.array_of_tables("region")) c.regions.push_back(read_region(r, c.dim, phase_index, false, cols));
+  for (Table r : root.array_of_tables("region")) c.regions.push_back(read_region(r, c.dim, phase_index, false, cols, c.heat.enabled));
   if (c.regions.empty()) root.fail("region", "at least one [[region]] table is required to place fluid");
 
   // Time.
@@ -401,6 +564,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.cfl = time.real("cfl", 0.25, {0.0, 1.0, true, false});
   c.viscous_factor = time.real("viscous_factor", 0.125, {0.0, 1.0, true, false});
   c.force_factor = time.real("force_factor", 0.25, {0.0, 1.0, true, false});
+  if (c.heat.enabled) c.thermal_factor = time.real("thermal_factor", 0.125, {0.0, 1.0, true, false});
+  else if (time.has("thermal_factor")) time.fail("thermal_factor", "is used only with heat transfer: add a [heat] table");
+  c.steady_tolerance = time.real("steady_tolerance", 0.0, Range::non_negative());
   c.dt_max = time.real("max_dt", 0.0, Range::non_negative());
   c.max_steps = static_cast<long>(time.integer("max_steps", 0, Range::non_negative()));
   c.damping_until = time.real("damping_until", 0.0, Range::non_negative());
@@ -411,6 +577,10 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (out) {
     c.output_interval = out->real("interval", c.t_end / 50, Range::positive());
     c.output_fields = out->strings("fields", c.output_fields, fluid_output_field_names());
+    if (!c.heat.enabled)
+      for (const char* f : {"temperature", "enthalpy", "heating_rate"})
+        if (std::find(c.output_fields.begin(), c.output_fields.end(), f) != c.output_fields.end())
+          out->fail("fields", std::string("'") + f + "' is written only with heat transfer: add a [heat] table");
     c.diagnostics_interval = out->real("diagnostics_interval", 0.0, Range::non_negative());
     c.checkpoint_interval = out->real("checkpoint_interval", 0.0, Range::non_negative());
     c.checkpoint_wall_interval = out->real("checkpoint_wall_interval", 0.0, Range::non_negative());

@@ -816,6 +816,20 @@ bool Table::has(std::string_view key) const {
   return e.node->contains(key);
 }
 
+bool Table::is_string(std::string_view key) const {
+  TableEntry& e = state_->tables[id_];
+  note_allowed(e, key);
+  const toml::node* n = e.node->get(key);
+  return n && n->is_string();
+}
+
+bool Table::is_table(std::string_view key) const {
+  TableEntry& e = state_->tables[id_];
+  note_allowed(e, key);
+  const toml::node* n = e.node->get(key);
+  return n && n->is_table();
+}
+
 void Table::fail(std::string_view key, std::string_view message) const {
   const DocumentState& s = *state_;
   const TableEntry& e = s.tables[id_];

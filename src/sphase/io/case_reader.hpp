@@ -128,6 +128,9 @@ class Table {
   std::optional<std::string> unknown_table_like(std::string_view key) const;
   /// Is the key present? Records it as allowed but does not mark it used.
   bool has(std::string_view key) const;
+  /// Is the key present with a string value (a table value)? Records it as allowed only.
+  bool is_string(std::string_view key) const;
+  bool is_table(std::string_view key) const;
   /// A required sub-table (plain or inline); error if absent or not a table.
   Table table(std::string_view key);
   /// A sub-table if present.

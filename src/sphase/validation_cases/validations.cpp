@@ -416,6 +416,81 @@ std::vector<Check> smoke(Context& ctx, const io::LoadedCase& lc) {
           {"steps_run_at_least_10", double(r.steps >= 10), 1.0, 0.0, false}};
 }
 
+// ---------------------------------------------------------------------------------------------
+// 5. Heat conduction in slabs (paper eqs. 35-36, Figs. 4-5): two bodies at T^l and T^r brought
+// into contact at x = 0.5, the outer sides held at T^l and T^r. The semi-infinite solution
+// (Carslaw & Jaeger 1965) holds while the diffusion length 2 sqrt(a t) is short of the sides:
+//   x < 0.5: T = T^l + T^c erfc((0.5 - x) / (2 sqrt(a_l t)))
+//   x > 0.5: T = T^l + T^c [1 + (k_l/k_r) sqrt(a_r/a_l) erf((x - 0.5) / (2 sqrt(a_r t)))]
+//   T^c = (k_r/sqrt(a_r)) / (k_r/sqrt(a_r) + k_l/sqrt(a_l)) (T^r - T^l),  a = k/(rho c).
+// Errors over all particles at t = 10 for 25x25, 50x50 and 100x100 particles, and the observed
+// order of the max and L2 errors between 50 and 100.
+double slab_exact(double x, double t, const PhaseConfig& l, const PhaseConfig& r, double t_l, double t_r) {
+  const double al = l.conductivity / (l.density * l.heat_capacity), ar = r.conductivity / (r.density * r.heat_capacity);
+  const double el = l.conductivity / std::sqrt(al), er = r.conductivity / std::sqrt(ar);
+  const double tc = er / (er + el) * (t_r - t_l);
+  if (x < 0.5) return t_l + tc * std::erfc((0.5 - x) / (2 * std::sqrt(al * t)));
+  return t_l + tc * (1 + (l.conductivity / r.conductivity) * std::sqrt(ar / al) * std::erf((x - 0.5) / (2 * std::sqrt(ar * t))));
+}
+
+template <int D, class K>
+std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
+  std::vector<Check> checks;
+  std::vector<std::vector<double>> prof;
+  std::vector<std::string> labels;
+  std::vector<double> max_err, l2_err;
+  const int resolutions[] = {25, 50, 100};
+  for (int n : resolutions) {
+    Context sub = ctx;
+    sub.sets.push_back("particles.resolution=" + std::to_string(n));
+    sub.output = ctx.output / ("n" + std::to_string(n));
+    const auto lc = load(ctx.name, sub);
+    const SimulationConfig& cfg = lc.config;
+    SPHASE_REQUIRE(cfg.heat.enabled && cfg.heat.walls[0][0].kind == ThermalWallConfig::Kind::Temperature &&
+                       cfg.heat.walls[0][1].kind == ThermalWallConfig::Kind::Temperature,
+                   "the slab validation needs fixed temperatures on x_min and x_max");
+    const double t_l = std::stod(cfg.heat.walls[0][0].temperature), t_r = std::stod(cfg.heat.walls[0][1].temperature);
+    const PhaseConfig& left = cfg.phases.front();
+    const PhaseConfig& right = cfg.phases.back();
+    WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    fs::create_directories(sub.output);
+    const RunResult r = run_solver(s, sub, lc);
+    const auto& f = s.fluid();
+    double emax = 0, e2 = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double e = f.T[i] - slab_exact(f.x[i][0], s.time(), left, right, t_l, t_r);
+      emax = std::max(emax, std::abs(e));
+      e2 += e * e;
+      // The row nearest mid-height, for the plot.
+      if (std::abs(f.x[i][1] - 0.5) < 0.5 * cfg.dx + 1e-12 && f.x[i][1] > 0.5)
+        prof.push_back({f.x[i][0], f.T[i], n == 100 ? slab_exact(f.x[i][0], s.time(), left, right, t_l, t_r) : NAN, double(n)});
+    }
+    const double l2 = std::sqrt(e2 / double(f.size()));
+    max_err.push_back(emax);
+    l2_err.push_back(l2);
+    std::printf("%s %dx%d: max |T - T_exact| = %.4g, L2 = %.4g at t = %g (%ld steps, %.3g fluid particle-steps/s)\n",
+                ctx.name.c_str(), n, n, emax, l2, s.time(), r.steps, r.particle_steps_per_second);
+  }
+  io::write_file_atomic(ctx.output / "profile.csv", [&](std::ostream& os) {
+    os << "coord,measured,reference,label\n";
+    char buf[128];
+    for (const auto& row : prof) {
+      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%dx%d\n", row[0], row[1], row[2], int(row[3]), int(row[3]));
+      os << buf;
+    }
+  });
+  write_meta(ctx.output, "profile", {{"title", ctx.name + ": T along y = 0.5 at t = 10 against eqs. 35-36"},
+                                     {"xlabel", "x"}, {"ylabel", "temperature T"}});
+  plot("profile", ctx.output);
+  const double order_max = std::log2(max_err[1] / max_err[2]), order_l2 = std::log2(l2_err[1] / l2_err[2]);
+  std::printf("%s observed order 50->100: max %.3g, L2 %.3g\n", ctx.name.c_str(), order_max, order_l2);
+  checks.push_back({"max_error_50x50", max_err[1], 0.0, 1e-2, false});
+  checks.push_back({"l2_error_50x50", l2_err[1], 0.0, 3e-3, false});
+  checks.push_back({"max_error_falls_25_50_100", double(max_err[0] > max_err[1] && max_err[1] > max_err[2]), 1.0, 0.0, false});
+  checks.push_back({"l2_error_falls_25_50_100", double(l2_err[0] > l2_err[1] && l2_err[1] > l2_err[2]), 1.0, 0.0, false});
+  return checks;
+}
+
 template <class F>
 Body dispatch_case(std::string case_name, F f) {
   return [case_name, f](Context& ctx) {
@@ -438,6 +513,10 @@ const std::vector<Validation>& registry() {
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor<D, K>(c, lc); })},
       {"rayleigh_taylor_growth", "Rayleigh-Taylor small-amplitude growth rate against linear theory (within 10 %)",
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor_growth<D, K>(c, lc); })},
+      {"heat_slab", "conduction in a homogeneous slab (paper Fig. 4): T at t=10 against eqs. 35-36 at 25, 50, 100 particles",
+       dispatch_case("heat_slab", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
+      {"heat_slab_inhomogeneous", "conduction across two materials (paper Fig. 5): T at t=10 against eqs. 35-36",
+       dispatch_case("heat_slab_inhomogeneous", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };

@@ -5,7 +5,12 @@
 //             [continuity form: V = m/ρ, p; the rate pass (eq. 11) runs inside the step]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
 //   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
-//             over the kept pairs → a = F/m + g (− settling damping)
+//             [, heat conduction (eq. 19)] over the kept pairs → a = F/m + g (− settling
+//             damping) [× Boussinesq factor], dH/dt = Q/m
+// With heat transfer the specific enthalpy H is kicked with the velocity (T = H/c); the
+// non-Boussinesq form (Szewc et al. 2011) enters the equation of state instead of the body
+// force. A conduction-only case (solids) keeps the particles still and runs the density pass
+// once and then only the conduction pass.
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
 // order), adaptive step from the acoustic CFL, viscous and body-force limits. Run-time choices
 // (density form, pressure form, sharpness on/off) select a compiled pass once per evaluation;
@@ -20,13 +25,17 @@
 #include <tuple>
 #include <vector>
 
+#include "sphase/cases/expression.hpp"
 #include "sphase/engine/pair_loop.hpp"
 #include "sphase/engine/particle_system.hpp"
 #include "sphase/physics/body_force/gravity.hpp"
 #include "sphase/physics/boundary/wall_adami2012.hpp"
 #include "sphase/physics/density/continuity_colagrossi2003.hpp"
 #include "sphase/physics/density/number_density_hu_adams2006.hpp"
+#include "sphase/physics/buoyancy/boussinesq.hpp"
+#include "sphase/physics/buoyancy/thermal_reference_density_szewc2011.hpp"
 #include "sphase/physics/eos/tait.hpp"
+#include "sphase/physics/heat/conduction_cleary_monaghan1999.hpp"
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
@@ -55,12 +64,14 @@ class WcsphHuAdams2006 {
   using PressureWeighted = PressureDensityWeightedAdami2012::Term<D>;
   using Viscous = ViscousHuAdams2006::Term<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
+  using Conduction = ConductionClearyMonaghan1999::Term<D>;
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
   using StatePass = PairPass<D, Pairs::None, Pairs::ListKeep>;  // continuity: keeps the wall pairs
   using RatePass = PairPass<D, Pairs::List, Pairs::List, Continuity>;
   using WallPass = WallScatterPass<D, WallExtrapolation>;
+  using WallExtrapolationThermal = typename WallAdami2012<D>::ThermalTerm;  // with heat transfer
   template <Pairs FluidSrc, class... Terms> using ForcePass = PairPass<D, FluidSrc, Pairs::Kept, Terms...>;
 
   /// Fluid fields the scheme uses: its terms' declarations and the integrator's own (x, v, a,
@@ -70,9 +81,15 @@ class WcsphHuAdams2006 {
                             fluid_field::vol, fluid_field::p, fluid_field::phase, fluid_field::id>::mask;
     m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | force_reads(cfg).fluid;
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
+    if (cfg.heat.enabled) m |= FieldList<fluid_field::T, fluid_field::H, fluid_field::dHdt>::mask;
     return m;
   }
-  static FieldMask wall_fields(const SimulationConfig&) { return WallSet<D>::all_fields; }
+  /// Wall fields: all, less the thermal ones without heat transfer.
+  static FieldMask wall_fields(const SimulationConfig& cfg) {
+    using namespace wall_field;
+    if (cfg.heat.enabled) return WallSet<D>::all_fields;
+    return WallSet<D>::all_fields & ~FieldList<T, q, n_in, thermal_side>::mask;
+  }
 
   /// Fields read by each pass of a step (density, walls, forces) that an earlier stage of the
   /// step wrote (the integrator: x, v [, ρ]; the density pass: ρ, V, p; the wall pass: the wall
@@ -82,7 +99,8 @@ class WcsphHuAdams2006 {
   static std::vector<HaloFields> halo_fields(const SimulationConfig& cfg) {
     using namespace fluid_field;
     const bool continuity = cfg.density == DensityMethod::Continuity;
-    FieldMask changed = FieldList<x, v>::mask | (continuity ? FieldList<rho, drho>::mask : 0);
+    FieldMask changed = FieldList<x, v>::mask | (continuity ? FieldList<rho, drho>::mask : 0) |
+                        (cfg.heat.enabled ? FieldList<T, H>::mask : 0);
     FieldMask changed_walls = 0;
     std::vector<HaloFields> out;
     auto pass = [&](FieldMask reads, FieldMask wall_reads, FieldMask writes, FieldMask wall_writes) {
@@ -92,7 +110,8 @@ class WcsphHuAdams2006 {
     };
     pass(continuity ? FieldMask{0} : NumberDensity::reads::mask, 0,
          continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask, 0);
-    pass(WallExtrapolation::reads::mask, 0, 0, FieldList<wall_field::p, wall_field::v_ghost>::mask);
+    pass(cfg.heat.enabled ? WallExtrapolationThermal::reads::mask : WallExtrapolation::reads::mask, 0, 0,
+         FieldList<wall_field::p, wall_field::v_ghost>::mask);
     const HaloFields force = force_reads(cfg);
     pass(force.fluid, force.walls, FieldList<a>::mask, 0);
     return out;
@@ -114,6 +133,45 @@ class WcsphHuAdams2006 {
     for (int d = 0; d < D; ++d) gravity_.g[d] = cfg.gravity.empty() ? 0 : cfg.gravity[d];
     gravity_.ramp_time = cfg.gravity_ramp_time;
     w_self_ = kernel.value(0);
+    if (cfg.heat.enabled) {
+      const HeatConfig& heat = cfg.heat;
+      for (const auto& ph : cfg.phases) {
+        k_.push_back(ph.conductivity);
+        inv_c_.push_back(1 / ph.heat_capacity);
+        beta_boussinesq_.push_back(heat.buoyancy == HeatConfig::Buoyancy::Boussinesq ? ph.expansion : 0);
+        beta_reference_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? ph.expansion : 0);
+        if (ph.conductivity > 0) diffusion_time_ = std::min(diffusion_time_, ph.density * ph.heat_capacity / ph.conductivity);
+      }
+      for (Real ka : k_)
+        for (Real kb : k_) k_pair_.push_back(ConductionClearyMonaghan1999::pair_conductivity(ka, kb));
+      weight_ = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq && !heat.weight ? 0 : 1;
+      reference_density_ = heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity;
+      t_ref_ = heat.reference_temperature;
+      const std::vector<std::string> vars = D == 2 ? std::vector<std::string>{"x", "y", "t"}
+                                                   : std::vector<std::string>{"x", "y", "z", "t"};
+      for (int d = 0; d < 3; ++d)
+        for (int side = 0; side < 2; ++side) {
+          const ThermalWallConfig& w = heat.walls[d][side];
+          wall_temperature_.push_back(w.kind == ThermalWallConfig::Kind::Temperature
+                                          ? cases::Expression::parse(w.temperature, vars)
+                                          : cases::Expression::parse("0", vars));
+          fixed_temperature_.push_back(w.kind == ThermalWallConfig::Kind::Temperature);
+          wall_time_dependent_ = wall_time_dependent_ || (w.kind == ThermalWallConfig::Kind::Temperature &&
+                                                          uses_time(w.temperature));
+        }
+    }
+  }
+
+  /// Sets the walls' thermal fields from the case (after the particles are built).
+  void start(System& s) {
+    if (!s.cfg.heat.enabled) return;
+    WallSet<D>& w = s.walls;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const int side = w.thermal_side[k];
+      const ThermalWallConfig* c = side >= 0 ? &s.cfg.heat.walls[side / 2][side % 2] : nullptr;
+      w.q[k] = c && c->kind == ThermalWallConfig::Kind::HeatFlux ? c->heat_flux : 0;
+    }
+    set_wall_temperatures(s, s.time);
   }
 
   const std::vector<TaitEos>& eos() const { return eos_; }
@@ -139,12 +197,23 @@ class WcsphHuAdams2006 {
   /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
   /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
   /// its terms. One compiled pass per combination; the choice is made here, once per step.
+  /// A conduction-only case (solids) has Conduction alone.
   template <class F>
   static void with_force_terms(const SimulationConfig& cfg, F&& f) {
     const bool sharp = cfg.interface_sharpness > 0;
+    const bool heat = cfg.heat.enabled;
+    if (heat && cfg.heat.conduction_only) {
+      if (cfg.density == DensityMethod::Summation) f.template operator()<Pairs::Kept, Conduction>();
+      else f.template operator()<Pairs::List, Conduction>();
+      return;
+    }
+    auto with_heat = [&]<Pairs Src, class... T>() {
+      if (heat) f.template operator()<Src, T..., Conduction>();
+      else f.template operator()<Src, T...>();
+    };
     auto with_sharpness = [&]<Pairs Src, class PressureT>() {
-      if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness>();
-      else f.template operator()<Src, PressureT, Viscous>();
+      if (sharp) with_heat.template operator()<Src, PressureT, Viscous, Sharpness>();
+      else with_heat.template operator()<Src, PressureT, Viscous>();
     };
     auto with_pressure = [&]<Pairs Src>() {
       if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
@@ -161,11 +230,13 @@ class WcsphHuAdams2006 {
   /// new half-step velocity; using the old rate instead makes the acoustic coupling of u and ρ
   /// a forward-Euler update, which is unconditionally unstable.
   StepScan step(System& s) {
+    if (s.cfg.heat.conduction_only) return conduction_step(s);
     const Real dt = s.dt;
     const std::size_t n = s.fluid.size();
     VecD* x = s.fluid.x.data();
     VecD* v = s.fluid.v.data();
     const VecD* a = s.fluid.a.data();
+    const HeatKick heat = heat_kick(s.fluid, 0.5 * dt);
     std::uint64_t rate_pairs = 0;
     Real moved2 = 0;  // largest squared displacement since the last list build
     if (s.cfg.density == DensityMethod::Continuity) {
@@ -178,7 +249,10 @@ class WcsphHuAdams2006 {
       #pragma omp parallel
       {
         #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) v[i] += (0.5 * dt) * a[i];
+        for (std::size_t i = 0; i < n; ++i) {
+          v[i] += (0.5 * dt) * a[i];
+          if (heat.on) heat.kick(i);
+        }
         rate.run(ctx, terms, rate_finish(s.fluid));
         #pragma omp for schedule(static) reduction(max : moved2)
         for (std::size_t i = 0; i < n; ++i) {
@@ -193,6 +267,7 @@ class WcsphHuAdams2006 {
       #pragma omp parallel for schedule(static) reduction(max : moved2)
       for (std::size_t i = 0; i < n; ++i) {
         v[i] += (0.5 * dt) * a[i];
+        if (heat.on) heat.kick(i);
         x[i] += dt * v[i];
         s.wrap_periodic(x[i]);
         moved2 = std::max(moved2, s.moved2(i));
@@ -220,11 +295,22 @@ class WcsphHuAdams2006 {
   /// The end-of-step scan without a kick (after construction or a restore).
   StepScan scan(System& s) { return kick_and_scan(s, 0); }
 
-  /// Next time step from the acoustic, viscous and body-force limits (and the case's maximum).
+  /// Next time step from the acoustic, viscous, body-force and thermal limits (and the case's
+  /// maximum); a conduction-only case has the thermal limit alone.
   Real time_step(System& s, const StepScan& scan) const {
     const Real h = s.kernel.h;
-    Real dt = s.cfg.cfl * h / (c_max_ + std::sqrt(scan.vmax2));
-    s.limit = StepLimit::Acoustic;
+    Real dt = std::numeric_limits<Real>::infinity();
+    if (s.cfg.heat.enabled && diffusion_time_ < std::numeric_limits<Real>::infinity()) {
+      // Explicit diffusion: dt <= factor h² / a with a = k/(ρ c) the largest diffusivity.
+      dt = s.cfg.thermal_factor * h * h * diffusion_time_;
+      s.limit = StepLimit::Thermal;
+    }
+    if (s.cfg.heat.conduction_only) {
+      if (s.cfg.dt_max > 0 && s.cfg.dt_max < dt) { dt = s.cfg.dt_max; s.limit = StepLimit::Maximum; }
+      return dt;
+    }
+    const Real da = s.cfg.cfl * h / (c_max_ + std::sqrt(scan.vmax2));
+    if (da < dt) { dt = da; s.limit = StepLimit::Acoustic; }
     if (nu_max_ > 0) {
       const Real dv = s.cfg.viscous_factor * h * h / nu_max_;
       if (dv < dt) { dt = dv; s.limit = StepLimit::Viscous; }
@@ -250,15 +336,110 @@ class WcsphHuAdams2006 {
 
   // The passes at the current positions.
   void run_passes(System& s) {
-    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class... ForceTerms>() { evaluate_with<ForceSrc, ForceTerms...>(s); });
+    if (wall_time_dependent_) set_wall_temperatures(s, s.time);
+    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
+      if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
+      else evaluate_with<ForceSrc, First, ForceTerms...>(s);
+    });
+  }
+
+  // Specific enthalpy kick H += kick dH/dt and T = H/c (no phase change), fused into the
+  // velocity kicks.
+  struct HeatKick {
+    bool on = false;
+    Real amount = 0;  // ½ Δt [s]
+    Real* H = nullptr; Real* T = nullptr; const Real* dHdt = nullptr; const std::int32_t* phase = nullptr;
+    const Real* inv_c = nullptr;
+    SPHASE_INLINE void kick(std::size_t i) const {
+      H[i] += amount * dHdt[i];
+      T[i] = H[i] * inv_c[phase[i]];
+    }
+  };
+  HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
+    if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
+    return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), inv_c_.data()};
+  }
+
+  // A step of a conduction-only case: the particles stay where they are.
+  StepScan conduction_step(System& s) {
+    const Real dt = s.dt;
+    const HeatKick heat = heat_kick(s.fluid, 0.5 * dt);
+    const std::size_t n = s.fluid.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) heat.kick(i);
+    s.time += dt;
+    ++s.steps;
+    run_passes(s);
+    return kick_and_scan(s, 0.5 * dt);
+  }
+
+  // Conduction only: volumes from the density pass, then the heat rates.
+  template <Pairs Src>
+  void evaluate_conduction(System& s) {
+    DensityPass density;
+    StatePass state;
+    WallScatterPass<D, WallExtrapolationThermal> wall;
+    PairPass<D, Src, Pairs::Kept, Conduction> heat;
+    const auto ctx = s.pair_context();
+    const bool summation = s.cfg.density == DensityMethod::Summation;
+    if (summation) density.prepare(ctx);
+    else state.prepare(ctx);
+    wall.prepare(s.walls.size(), 1);
+    heat.prepare(ctx);
+    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, t_ref_, k_.data(), eta2_};
+    WallSet<D>& w = s.walls;
+    const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
+    const std::tuple<Conduction> heat_terms{make_term<Conduction>(s.cfg)};
+    FluidSet<D>& f = s.fluid;
+    #pragma omp parallel
+    {
+      if (summation) {
+        density.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
+          const Real sigma = sum.template get<sum::number_density>();
+          f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
+          f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+        });
+      } else {
+        state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) { f.vol[i] = f.mass[i] / f.rho[i]; });
+      }
+      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) {
+        if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) w.T[k] = acc[0].temperature();
+      });
+      heat.run(ctx, heat_terms, [&](std::size_t i, const auto& sum) { f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i]; });
+    }
+    s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + heat.pairs();
+  }
+
+  // Whether a temperature expression uses the time t.
+  static bool uses_time(const std::string& text) {
+    try {
+      (void)cases::Expression::parse(text, D == 2 ? std::vector<std::string>{"x", "y"}
+                                                  : std::vector<std::string>{"x", "y", "z"});
+      return false;
+    } catch (const Error&) {
+      return true;
+    }
+  }
+
+  // Wall temperatures of the fixed-temperature sides at time t.
+  void set_wall_temperatures(System& s, Real t) const {
+    WallSet<D>& w = s.walls;
+    std::array<double, D + 1> at{};
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) continue;
+      for (int d = 0; d < D; ++d) at[d] = w.x[k][d];
+      at[D] = t;
+      w.T[k] = wall_temperature_[static_cast<std::size_t>(w.thermal_side[k])](std::span<const double>(at.data(), at.size()));
+    }
   }
 
   // The three passes in one parallel region.
   template <Pairs ForceSrc, class PressureT, class... ForceTerms>
   void evaluate_with(System& s) {
+    constexpr bool heat = (std::is_same_v<ForceTerms, Conduction> || ...);
     DensityPass density;
     StatePass state;
-    WallPass wall;
+    std::conditional_t<heat, WallScatterPass<D, WallExtrapolationThermal>, WallPass> wall;
     ForcePass<ForceSrc, PressureT, ForceTerms...> force;
     const auto ctx = s.pair_context();
     const std::size_t nph = eos_.size();
@@ -275,11 +456,16 @@ class WcsphHuAdams2006 {
     const Real p_bg = s.cfg.background_pressure;
     const std::tuple<PressureT, ForceTerms...> force_terms = make_force_terms<PressureT, ForceTerms...>(s.cfg);
     const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
-    const WallExtrapolation wall_term{nph > 1};
+    const auto wall_term = [&] {
+      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, t_ref_, k_.data(), eta2_};
+      else return WallExtrapolation{nph > 1};
+    }();
     FluidSet<D>& f = s.fluid;
     WallSet<D>& w = s.walls;
     Real* pw_phase = wall_phase_pressure_.data();
     const TaitEos* eos = eos_.data();
+    const Real weight = weight_, t_ref = t_ref_;
+    const Real* beta_b = beta_boussinesq_.data();
     #pragma omp parallel
     {
       if (summation) {
@@ -287,44 +473,70 @@ class WcsphHuAdams2006 {
           const Real sigma = sum.template get<sum::number_density>();
           f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
           f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
-          f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
+          f.p[i] = pressure_of(f, eos, i);
         });
       } else {
         state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
           f.vol[i] = f.mass[i] / f.rho[i];
-          f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
+          f.p[i] = pressure_of(f, eos, i);
         });
       }
       // Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
       // the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
       // sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into
       // the pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
-      wall.run(ctx, wall_term, [&](std::size_t k, const typename WallAdami2012<D>::Accumulator* acc) {
+      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) {
         const Real p_all = WallAdami2012<D>::pressure(acc[0], body, p_bg);
         w.p[k] = p_all;
         for (std::size_t q = 0; q < nph; ++q)
           pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
         w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
+        if constexpr (heat)
+          if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) w.T[k] = acc[0].temperature();
       });
       force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
-        f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
+        if constexpr (heat) {
+          const Real buoyancy = BoussinesqBuoyancy::factor(weight, beta_b[f.phase[i]], f.T[i], t_ref);  // 1 without Boussinesq
+          f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * body - damping * f.v[i];
+          f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i];
+        } else {
+          f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
+        }
       });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
   }
 
-  template <class PressureT, class... Rest>
-  std::tuple<PressureT, Rest...> make_force_terms(const SimulationConfig& cfg) const {
+  // Pressure of particle i from its density: the phase's Tait law, with the reference density
+  // following the temperature in the non-Boussinesq form.
+  SPHASE_INLINE Real pressure_of(const FluidSet<D>& f, const TaitEos* eos, std::size_t i) const {
+    const std::int32_t ph = f.phase[i];
+    if (reference_density_)
+      return ThermalReferenceDensitySzewc2011::pressure(eos[ph], f.rho[i], beta_reference_[ph], f.T[i], t_ref_);
+    return eos[ph].pressure(f.rho[i]);
+  }
+
+  template <class T>
+  T make_term(const SimulationConfig& cfg) const {
     const std::size_t nph = eos_.size();
-    PressureT pressure{};
-    pressure.wall_pressure = wall_phase_pressure_.data();
-    pressure.phases = nph;
-    if constexpr (std::is_same_v<PressureT, PressureWeighted>) pressure.eos = eos_.data();
-    auto make = [&]<class T>() -> T {
-      if constexpr (std::is_same_v<T, Viscous>) return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
-      else return Sharpness{cfg.interface_sharpness};
-    };
-    return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
+    if constexpr (std::is_same_v<T, Pressure> || std::is_same_v<T, PressureWeighted>) {
+      T pressure{};
+      pressure.wall_pressure = wall_phase_pressure_.data();
+      pressure.phases = nph;
+      if constexpr (std::is_same_v<T, PressureWeighted>) pressure.eos = eos_.data();
+      return pressure;
+    } else if constexpr (std::is_same_v<T, Viscous>) {
+      return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
+    } else if constexpr (std::is_same_v<T, Sharpness>) {
+      return Sharpness{cfg.interface_sharpness};
+    } else {
+      static_assert(std::is_same_v<T, Conduction>);
+      return Conduction{k_pair_.data(), k_.data(), nph, eta2_};
+    }
+  }
+  template <class... T>
+  std::tuple<T...> make_force_terms(const SimulationConfig& cfg) const {
+    return std::tuple<T...>{make_term<T>(cfg)...};
   }
 
   // What the end of a step checks of particle i: its speed and acceleration for the next time
@@ -332,11 +544,12 @@ class WcsphHuAdams2006 {
   struct ScanLimits {
     const VecD* x; const VecD* v; const VecD* a; const Real* rho; const std::int32_t* phase;
     const TaitEos* eos; Real max_dev, vlimit2;
+    const Real* T;  // nullptr without heat transfer
   };
   ScanLimits scan_limits(const System& s) const {
     const FluidSet<D>& f = s.fluid;
     return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), s.cfg.max_density_deviation,
-            c_max_ * c_max_};
+            c_max_ * c_max_, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr};
   }
   SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {
     const Real v2 = norm2(l.v[i]);
@@ -345,6 +558,7 @@ class WcsphHuAdams2006 {
     const Real dev = std::abs(l.rho[i] / l.eos[l.phase[i]].rho0 - 1);
     bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(l.x[i]));
     ok = ok && dev <= l.max_dev && v2 <= l.vlimit2;
+    if (l.T) ok = ok && std::isfinite(l.T[i]);
     if (!ok) scan.first_bad = std::min(scan.first_bad, i);
   }
   // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
@@ -355,12 +569,14 @@ class WcsphHuAdams2006 {
     const ScanLimits lim = scan_limits(s);
     VecD* v = s.fluid.v.data();
     const std::size_t n = s.fluid.size();
+    const HeatKick heat = heat_kick(s.fluid, kick);
     #pragma omp parallel
     {
       StepScan mine;
       #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         if (kick != 0) v[i] += kick * lim.a[i];
+        if (heat.on) heat.kick(i);
         scan_particle(lim, i, mine);
       }
       merge_scan(mine, out);
@@ -384,6 +600,15 @@ class WcsphHuAdams2006 {
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
+  // Heat transfer.
+  std::vector<Real> k_, k_pair_, inv_c_;   // conductivity, harmonic mean per phase pair, 1/c
+  std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
+  Real weight_ = 1, t_ref_ = 0;
+  bool reference_density_ = false;
+  Real diffusion_time_ = std::numeric_limits<Real>::infinity();  // min over phases of ρ c / k [s/m²]
+  std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)
+  std::vector<char> fixed_temperature_;  // per side: a fixed temperature (else T_w from the fluid)
+  bool wall_time_dependent_ = false;
 };
 
 }  // namespace sphase

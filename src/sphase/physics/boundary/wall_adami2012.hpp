@@ -66,6 +66,50 @@ struct WallAdami2012 {
       if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho, r_wf, a.v);
     }
   };
+
+  /// The same with heat transfer. The body force on each fluid particle is g φ_f with the
+  /// Boussinesq factor φ_f = w − β (T_f − T_ref) (physics/buoyancy/boussinesq.hpp; φ = 1 with
+  /// the weight and no Boussinesq term), so the weight term becomes g · Σ_f ρ_f φ_f r_wf W_wf;
+  /// and slot 0 also sums the weights of the wall temperature on adiabatic and fixed-flux sides
+  /// (physics/heat/conduction_cleary_monaghan1999.hpp): Σ_f ω_wf T_f and Σ_f ω_wf.
+  struct ThermalAccumulator : Accumulator {
+    Real sum_omega_t = 0, sum_omega = 0;
+    void merge(const ThermalAccumulator& o) {
+      Accumulator::merge(o);
+      sum_omega_t += o.sum_omega_t;
+      sum_omega += o.sum_omega;
+    }
+    /// Mean fluid temperature weighted by the exchange weights (0 without fluid neighbours).
+    Real temperature() const { return sum_omega != 0 ? sum_omega_t / sum_omega : 0; }
+  };
+  struct ThermalTerm {
+    using Accumulator = ThermalAccumulator;
+    using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::v, fluid_field::phase, fluid_field::T, fluid_field::vol>;
+    static constexpr std::size_t max_slots = Term::max_slots;
+    bool per_phase;
+    const Real* beta;  // per phase, 0 without the Boussinesq term [1/K]
+    Real weight;       // 1, or 0 where the uniform weight is left out [-]
+    Real t_ref;        // [K]
+    const Real* k;     // conductivity per phase [W/(m K)]
+    Real eta2;         // (0.01 h)² [m²]
+
+    struct Particle { Real p, rho_phi; Vec<D> v; std::size_t slot; Real T, k_vol; };
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      const std::int32_t ph = f.template get<fluid_field::phase>(i);
+      const Real T = f.template get<fluid_field::T>(i);
+      const Real phi = weight - beta[ph] * (T - t_ref);
+      return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i) * phi, f.template get<fluid_field::v>(i),
+              1 + static_cast<std::size_t>(ph), T, k[ph] * f.template get<fluid_field::vol>(i)};
+    }
+    SPHASE_INLINE void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
+      const Vec<D> r_wf = -g.r;
+      wall_slots[0].add(g.w, a.p, a.rho_phi, r_wf, a.v);
+      if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho_phi, r_wf, a.v);
+      const Real omega = a.k_vol * g.r2 * g.f / (g.r2 + eta2);  // ω_wf (conduction header)
+      wall_slots[0].sum_omega_t += omega * a.T;
+      wall_slots[0].sum_omega += omega;
+    }
+  };
 };
 
 }  // namespace sphase

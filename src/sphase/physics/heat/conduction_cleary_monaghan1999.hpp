@@ -1,0 +1,83 @@
+#pragma once
+// Heat conduction of Cleary & Monaghan (1999), J. Comput. Phys. 148:227, paper eq. (19):
+//   dT_a/dt = 4/(ρ_a c_a) Σ_b [k_a k_b/(k_a + k_b)] T_ab (r_ab·∇_a W_ab)/(r_ab² + η²) V_b,
+// T_ab = T_a − T_b, η = 0.01 h, with the harmonic-mean conductivity so that materials of
+// different k meet correctly. Written as the heat rate of particle a (m_a/ρ_a = V_a):
+//   m_a c_a dT_a/dt = Σ_b 2 k̄_ab V_a V_b T_ab (r_ab·∇_a W_ab)/(r_ab² + η²),  k̄_ab = 2 k_a k_b/(k_a + k_b),
+// antisymmetric in a, b, so the total heat Σ m c T changes only through the walls.
+// r_ab·∇_a W_ab = r dW/dr < 0: a hotter particle loses heat to a colder one.
+// Walls: every wall particle exchanges heat with its fluid neighbours by the same pair with
+// k_w = k_a (k̄ = k_a), at its temperature T_w:
+//   fixed temperature: T_w is the side's temperature (a number or an expression of x, t);
+//   adiabatic and fixed heat flux: T_w is the exchange-weighted mean of its fluid neighbours,
+//     T_w = Σ_a ω_aw T_a / Σ_a ω_aw,  ω_aw = k_a V_a (r_aw·∇W)/(r_aw² + η²),
+//     so that the wall particle's net exchange Σ_a Q_aw is zero (to round-off): no heat
+//     crosses the wall, while near-wall particles keep a full support (leaving the pairs out
+//     would truncate it and under-estimate the Laplacian along the wall). A fixed flux q (into
+//     the fluid) then adds, per pair, the ghost gradient −q n/k_a continued through the wall:
+//     Q_aw += −2 V_a V_w q (n·r_aw) (r·∇W)/(r² + η²), n the side's normal into the fluid; over
+//     a flat wall these sum to q per unit wall area (∫ z ∂_z W dV = −1).
+// Units: k [W/(m K)], T [K], V [m^D], r·∇W/r² [1/m^(D+2)] → heat rate [W] (per unit depth in 2-D).
+#include <cstdint>
+
+#include "sphase/core/pair_term.hpp"
+
+namespace sphase {
+
+namespace sum {
+/// Σ_b heat rate into a particle from conduction [W] (per unit depth in 2-D).
+struct heat { template <int D> using type = Real; static constexpr std::string_view name = "heat"; };
+}  // namespace sum
+
+struct ConductionClearyMonaghan1999 {
+  /// Harmonic-mean conductivity k̄ = 2 k_a k_b/(k_a + k_b) [W/(m K)] (0 if both are 0).
+  static Real pair_conductivity(Real k_a, Real k_b) {
+    const Real s = k_a + k_b;
+    return s > 0 ? 2 * k_a * k_b / s : 0;
+  }
+  /// Heat rate into a from b [W]: 2 k̄ V_a V_b (T_a − T_b) (r·∇_a W)/(r² + η²).
+  SPHASE_INLINE static Real pair_heat(Real k_ab, Real vol_a, Real vol_b, Real t_ab, Real r_dot_gradw, Real r2, Real eta2) {
+    return 2 * k_ab * vol_a * vol_b * t_ab * r_dot_gradw / (r2 + eta2);
+  }
+
+  /// Weight ω_aw = k_a V_a (r·∇W)/(r² + η²) of a fluid particle in its wall neighbour's mean
+  /// temperature on adiabatic and fixed-flux sides [W/(K m³)] (per unit depth in 2-D).
+  SPHASE_INLINE static Real wall_weight(Real k_a, Real vol_a, Real r_dot_gradw, Real r2, Real eta2) {
+    return k_a * vol_a * r_dot_gradw / (r2 + eta2);
+  }
+
+  /// Pair-loop term (joins the force pass): fluid pairs with the harmonic-mean conductivity
+  /// of the phase pair; wall pairs by the wall's thermal condition.
+  template <int D>
+  struct Term {
+    using reads = FieldList<fluid_field::T, fluid_field::vol, fluid_field::phase>;
+    using wall_reads = FieldList<wall_field::T, wall_field::q, wall_field::n_in, wall_field::vol>;
+    using sums = SumList<sum::heat>;
+    const Real* pair_k;  // [phase_a * phases + phase_b] harmonic-mean conductivity [W/(m K)]
+    const Real* k;       // per phase [W/(m K)]
+    std::size_t phases;
+    Real eta2;           // (0.01 h)² [m²]
+
+    struct Particle { Real T, vol, k; const Real* k_row; std::int32_t phase; };
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      const std::int32_t ph = f.template get<fluid_field::phase>(i);
+      return {f.template get<fluid_field::T>(i), f.template get<fluid_field::vol>(i), k[ph],
+              pair_k + static_cast<std::size_t>(ph) * phases, ph};
+    }
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Real q = pair_heat(a.k_row[b.phase], a.vol, b.vol, a.T - b.T, g.r2 * g.f, g.r2, eta2);
+      return {Sums<D, sums>(q), Sums<D, sums>(-q)};
+    }
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t kw,
+                                          const PairGeometry<D>& g) const {
+      // Branch-free: q = 0 except on fixed-flux sides.
+      const Real t_aw = a.T - w.template get<wall_field::T>(kw);
+      const Real flux = w.template get<wall_field::q>(kw) * dot(w.template get<wall_field::n_in>(kw), g.r);
+      const Real vw = w.template get<wall_field::vol>(kw);
+      return Sums<D, sums>(pair_heat(a.k, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
+                           2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2));
+    }
+  };
+};
+
+}  // namespace sphase
