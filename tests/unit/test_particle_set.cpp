@@ -20,6 +20,9 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.vol[i] = 4 + k;
     f.p[i] = 5 + k;
     f.phase[i] = static_cast<std::int32_t>(i % 2);
+    f.T[i] = 6 + k;
+    f.H[i] = 7 + k;
+    f.dHdt[i] = 8 + k;
     f.id[i] = static_cast<std::int64_t>(100 + i);
   }
   f.reorder({2, 0, 3, 1});
@@ -35,11 +38,14 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.vol[k], 4 + o);
     EXPECT_EQ(f.p[k], 5 + o);
     EXPECT_EQ(f.phase[k], static_cast<std::int32_t>(old_of[k] % 2));
+    EXPECT_EQ(f.T[k], 6 + o);
+    EXPECT_EQ(f.H[k], 7 + o);
+    EXPECT_EQ(f.dHdt[k], 8 + o);
     EXPECT_EQ(f.id[k], static_cast<std::int64_t>(100 + old_of[k]));
   }
   int fields = 0;
   f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
-  EXPECT_EQ(fields, 10);  // the test covers every declared field
+  EXPECT_EQ(fields, 13);  // the test covers every declared field
 }
 
 TEST(Gravity, RampsFromZeroToFullValue) {

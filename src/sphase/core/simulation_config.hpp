@@ -92,7 +92,8 @@ struct SimulationConfig {
   Real t_end = 1;
   Real cfl = 0.25, viscous_factor = 0.125, force_factor = 0.25;
   Real thermal_factor = 0.125;     // thermal limit dt <= factor · ρ c h² / k [-]
-  Real steady_tolerance = 0;       // > 0: end the run at a steady state (run/steady_state.hpp) [1/s]
+  Real steady_tolerance = 0;       // > 0: end the run at a steady state (run/runner.hpp) [-]
+  Real steady_window = 0;          // averaging window of the steady-state test [s]
   Real dt_max = 0;                 // 0: no limit [s]
   long max_steps = 0;              // 0: no limit
   Real damping_until = 0;          // settling: add −damping_rate·u to the acceleration while t < this [s]

@@ -1,6 +1,6 @@
 #pragma once
 // Global conservation and stability measures of the fluid: kinetic energy, mass, momentum,
-// maximum speed and maximum relative density deviation per phase.
+// maximum speed, maximum relative density deviation per phase, and the fluid's enthalpy.
 #include <string>
 #include <vector>
 
@@ -16,6 +16,7 @@ struct GlobalSummary {
   Vec<D> momentum{};         // Σ m u [kg m/s]
   Real max_speed = 0;        // max |u| [m/s]
   std::vector<Real> max_density_deviation;  // per phase, max |ρ/ρ0 − 1| [-]
+  Real heat = 0;             // Σ m H, the enthalpy of the fluid (heat transfer only) [J]
 };
 
 template <int D>
@@ -31,6 +32,8 @@ GlobalSummary<D> summarise(const FluidSet<D>& f, const std::vector<TaitEos>& eos
     const int ph = f.phase[i];
     s.max_density_deviation[ph] = std::max(s.max_density_deviation[ph], std::abs(f.rho[i] / eos[ph].rho0 - 1));
   }
+  if (f.template is_enabled<fluid_field::H>())
+    for (std::size_t i = 0; i < f.size(); ++i) s.heat += f.mass[i] * f.H[i];
   return s;
 }
 

@@ -372,7 +372,9 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
         walls->fail(key, "this side is open (domain.boundary." + key + "): it has no wall particles to carry a thermal condition");
       ThermalWallConfig& w = h.walls[d][side];
       if (walls->is_string(key)) {
-        (void)walls->choice(key, {"adiabatic"});
+        const std::string v = walls->string(key);
+        if (v != "adiabatic")
+          walls->fail(key, "must be \"adiabatic\", {temperature = ...} or {heat_flux = ...} (got \"" + excerpt(v) + "\")");
         w.kind = ThermalWallConfig::Kind::Adiabatic;
       } else if (walls->is_table(key)) {
         Table t = walls->table(key);
@@ -566,7 +568,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.force_factor = time.real("force_factor", 0.25, {0.0, 1.0, true, false});
   if (c.heat.enabled) c.thermal_factor = time.real("thermal_factor", 0.125, {0.0, 1.0, true, false});
   else if (time.has("thermal_factor")) time.fail("thermal_factor", "is used only with heat transfer: add a [heat] table");
-  c.steady_tolerance = time.real("steady_tolerance", 0.0, Range::non_negative());
+  c.steady_tolerance = time.real("steady_tolerance", 0.0, Range::between(0.0, 1.0));
+  if (c.steady_tolerance > 0) c.steady_window = time.real("steady_window", {}, Range::positive());
+  else if (time.has("steady_window")) time.fail("steady_window", "is used only with time.steady_tolerance > 0");
   c.dt_max = time.real("max_dt", 0.0, Range::non_negative());
   c.max_steps = static_cast<long>(time.integer("max_steps", 0, Range::non_negative()));
   c.damping_until = time.real("damping_until", 0.0, Range::non_negative());

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -47,6 +48,7 @@ struct RunResult {
   std::size_t fluid_particles = 0, wall_particles = 0;
   double particle_steps_per_second = 0;   // fluid particles × steps / wall time
   double pairs_per_second = 0;            // neighbour pairs visited in all passes / wall time
+  bool steady = false;                    // ended by the steady-state test (time.steady_tolerance)
 };
 
 template <int D, class Kernel>
@@ -106,6 +108,11 @@ class Runner {
         if (at_diag || at_out) {
           write_diagnostics();
           if (at_diag) ++diag_index;
+          if (at_diag && steady_now()) {
+            if (!at_out) output_now();
+            r.steady = true;
+            break;
+          }
         }
         if (ckpt_dt > 0 && s_.time() >= ckpt_index * ckpt_dt - eps) {
           write_checkpoint();
@@ -198,6 +205,7 @@ class Runner {
     for (int d = 0; d < D; ++d) cols.push_back(std::string("momentum_") + axes[d]);
     cols.push_back("max_speed");
     for (const auto& ph : s_.config().phases) cols.push_back("max_density_deviation_" + ph.name);
+    if (s_.config().heat.enabled) cols.push_back("total_heat");
     const auto csv_file = opt_.output_dir / "diagnostics.csv";
     if (opt_.restart && std::filesystem::exists(csv_file)) {
       diag_.emplace(io::CsvLog::load(csv_file));
@@ -258,11 +266,38 @@ class Runner {
     for (int d = 0; d < D; ++d) row.push_back(sum.momentum[d]);
     row.push_back(sum.max_speed);
     for (Real dev : sum.max_density_deviation) row.push_back(dev);
+    if (s_.config().heat.enabled) row.push_back(sum.heat);
     diag_->row(row);
+  }
+
+  /// Steady-state test at each diagnostics time: the kinetic energy E is averaged over windows
+  /// of time.steady_window; the run is steady when the means of the last three windows differ
+  /// by less than time.steady_tolerance × the last one (window means, so that the small
+  /// acoustic oscillations of a weakly compressible flow do not hide a steady state).
+  bool steady_now() {
+    const SimulationConfig& cfg = s_.config();
+    if (cfg.steady_tolerance <= 0) return false;
+    const Real t = s_.time();
+    steady_sum_ += summarise(s_.fluid(), s_.eos()).kinetic_energy;
+    steady_n_ += 1;
+    if (steady_start_ < 0) steady_start_ = t;
+    if (t < steady_start_ + cfg.steady_window * (1 - 1e-9)) return false;
+    steady_means_.push_back(steady_sum_ / steady_n_);
+    steady_sum_ = 0;
+    steady_n_ = 0;
+    steady_start_ = t;
+    const std::size_t k = steady_means_.size();
+    if (k < 3) return false;
+    const Real m = steady_means_[k - 1], tol = cfg.steady_tolerance * std::abs(m);
+    return m > 0 && std::abs(m - steady_means_[k - 2]) < tol && std::abs(steady_means_[k - 2] - steady_means_[k - 3]) < tol;
   }
 
   Solver& s_;
   RunOptions opt_;
+  // Steady-state test: kinetic energy summed over the current window, window means.
+  Real steady_start_ = -1, steady_sum_ = 0;
+  long steady_n_ = 0;
+  std::vector<Real> steady_means_;
   std::optional<io::PvdSeries> pvd_;
   std::optional<io::CsvLog> diag_;
   long file_index_ = 0;        // number of the next fluid_NNNNNN.vtp

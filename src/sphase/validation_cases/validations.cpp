@@ -9,6 +9,8 @@
 #include <numeric>
 
 #include "sphase/diagnostics/interface_contour.hpp"
+#include "sphase/diagnostics/sph_sample.hpp"
+#include "sphase/diagnostics/wall_heat_flux.hpp"
 #include "sphase/engine/dispatch.hpp"
 #include "sphase/run/runner.hpp"
 #include "sphase/io/atomic_file.hpp"
@@ -491,6 +493,68 @@ std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
   return checks;
 }
 
+// ---------------------------------------------------------------------------------------------
+// 6. Differentially heated square cavity (paper eqs. 37-41, Figs. 7-8), hot wall x = 0 (T* = 1),
+// cold wall x = 1 (T* = 0), adiabatic top and bottom, run to its steady state. Against de Vahl
+// Davis (1983) at Ra = 1e5, Pr = 0.71 (REFERENCES.md): mean Nu 4.519, Nu max 7.717 at y = 0.081
+// on the hot wall (by the cavity's centro-symmetry at y = 0.919 on the cold wall), u_max 34.73
+// at y = 0.855 on x = 0.5, v_max 68.59 at x = 0.066 on y = 0.5. Nu from the wall heat flux
+// (diagnostics/wall_heat_flux.hpp), velocities by SPH interpolation on the mid-lines.
+template <int D, class K>
+std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(D == 2 && cfg.heat.enabled && cfg.heat.rayleigh > 0, "the cavity validation needs a 2-D case in the non-dimensional form");
+  WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+  const RunResult r = run_solver(s, ctx, lc);
+  std::printf("%s: %s at t* = %.4g after %ld steps, %.3g s, %.3g fluid particle-steps/s (%zu fluid particles)\n",
+              ctx.name.c_str(), r.steady ? "steady state" : "NOT steady", s.time(), r.steps, r.wall_seconds,
+              r.particle_steps_per_second, r.fluid_particles);
+  const auto& f = s.fluid();
+  const auto& w = s.walls();
+  std::vector<Real> k;
+  for (const auto& ph : cfg.phases) k.push_back(ph.conductivity);
+  const Real h = s.kernel().h;
+  const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h);
+  const Real L = cfg.domain_max[1] - cfg.domain_min[1];
+  const auto cold = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+  const auto hot = wall_nusselt<D>(w, inflow, 0, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+  std::size_t imax = 0;
+  for (std::size_t b = 0; b < cold.nu.size(); ++b)
+    if (cold.nu[b] > cold.nu[imax]) imax = b;
+  const Real nu_max = cold.nu[imax], y_nu_max = cold.s[imax];
+  const Real nu_min = *std::min_element(cold.nu.begin(), cold.nu.end());
+  // Mid-line velocities (Shepard interpolation, 401 points).
+  const auto vline = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.5, 0.0}}, Vec<D>{{0.5, 1.0}}, 401);
+  const auto hline = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.0, 0.5}}, Vec<D>{{1.0, 0.5}}, 401);
+  Real u_max = -1e300, y_u = 0, v_max = -1e300, x_v = 0;
+  for (const auto& p : vline)
+    if (p.v[0] > u_max) { u_max = p.v[0]; y_u = p.x[1]; }
+  for (const auto& p : hline)
+    if (p.v[1] > v_max) { v_max = p.v[1]; x_v = p.x[0]; }
+  std::printf("%s: cold wall Nu_mean %.4f, hot wall Nu_mean %.4f (balance %.2g); Nu_max %.4f at y = %.4f (reference 7.717 at "
+              "1 - 0.081 = 0.919), Nu_min %.4f (reference 0.729); u_max %.3f at y = %.4f (34.73 at 0.855), v_max %.3f at x = %.4f "
+              "(68.59 at 0.066); Wan et al. (2001) Nu mean 4.598 (REFERENCES.md: from memory)\n",
+              ctx.name.c_str(), cold.mean, -hot.mean, (cold.mean + hot.mean) / cold.mean, nu_max, y_nu_max, nu_min, u_max, y_u,
+              v_max, x_v);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t b = 0; b < cold.nu.size(); ++b) rows.push_back({cold.s[b], cold.nu[b], -hot.nu[cold.nu.size() - 1 - b]});
+  write_csv(ctx.output / "nusselt_cold_wall.csv", "y,nu_cold,nu_hot_mirrored", rows);
+  rows.clear();
+  for (std::size_t i = 0; i < f.size(); ++i) rows.push_back({f.x[i][0], f.x[i][1], f.v[i][0], f.v[i][1], f.T[i]});
+  write_csv(ctx.output / "fields.csv", "x,y,u,v,T", rows);
+  rows.clear();
+  for (std::size_t i = 0; i < vline.size(); ++i) rows.push_back({vline[i].x[1], vline[i].v[0], hline[i].x[0], hline[i].v[1]});
+  write_csv(ctx.output / "midlines.csv", "y,u_on_x05,x,v_on_y05", rows);
+  write_meta(ctx.output, "cavity", {{"title", cfg.name + ": Ra = " + std::to_string(cfg.heat.rayleigh) + ", Pr = " +
+                                                  std::to_string(cfg.heat.prandtl) + ", t* = " + std::to_string(s.time())}});
+  plot("heated_cavity", ctx.output);
+  return {{"steady_state_reached", double(r.steady), 1.0, 0.0, false},
+          {"nu_mean_cold_wall", cold.mean, 4.519, 0.02, true},
+          {"nu_max_cold_wall", nu_max, 7.717, 0.03, true},
+          {"u_max_vertical_midline", u_max, 34.73, 0.03, true},
+          {"v_max_horizontal_midline", v_max, 68.59, 0.03, true}};
+}
+
 template <class F>
 Body dispatch_case(std::string case_name, F f) {
   return [case_name, f](Context& ctx) {
@@ -517,6 +581,11 @@ const std::vector<Validation>& registry() {
        dispatch_case("heat_slab", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
       {"heat_slab_inhomogeneous", "conduction across two materials (paper Fig. 5): T at t=10 against eqs. 35-36",
        dispatch_case("heat_slab_inhomogeneous", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
+      {"heated_cavity", "differentially heated cavity Ra=1e5 Pr=0.71 (paper Figs. 7-8): Nu and mid-line velocities vs de Vahl Davis",
+       dispatch_case("heated_cavity", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return heated_cavity<D, K>(c, lc);
+         else { throw Error("the heated cavity validation is 2-D"); return std::vector<Check>{}; }
+       })},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };

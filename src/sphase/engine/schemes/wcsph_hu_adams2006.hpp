@@ -548,7 +548,9 @@ class WcsphHuAdams2006 {
   };
   ScanLimits scan_limits(const System& s) const {
     const FluidSet<D>& f = s.fluid;
-    return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), s.cfg.max_density_deviation,
+    // A conduction-only case keeps its particles and densities: no density check.
+    const Real max_dev = s.cfg.heat.conduction_only ? std::numeric_limits<Real>::infinity() : s.cfg.max_density_deviation;
+    return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), max_dev,
             c_max_ * c_max_, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr};
   }
   SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {

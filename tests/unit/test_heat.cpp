@@ -1,0 +1,197 @@
+// Heat transfer: the Cleary-Monaghan conduction term (paper eq. 19) on hand-placed particles
+// against hand-computed values, conservation of the total heat in an adiabatic box, the wall
+// conditions, the Boussinesq body force, and the thermal time-step limit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sphase/cases/lattice_fill.hpp"
+#include "sphase/diagnostics/global_summary.hpp"
+#include "sphase/diagnostics/wall_heat_flux.hpp"
+#include "sphase/engine/solver.hpp"
+#include "sphase/kernels/kernels.hpp"
+#include "wcsph_test_support.hpp"
+
+using namespace sphase;
+using namespace sphase::test_support;
+
+namespace {
+
+// Two materials in an open box (no walls), heat transfer on, particles still.
+SimulationConfig two_material_config(double dx) {
+  SimulationConfig c = two_phase_open_box(dx);
+  c.phases = {{"a", 1000, 0, 7, 2.0, 3.0, 0}, {"b", 2000, 0, 7, 6.0, 1.5, 0}};
+  c.heat.enabled = true;
+  c.heat.conduction_only = true;
+  return c;
+}
+
+// Σ m H in particle-id order (independent of the storage order).
+double total_heat(const FluidSet<2>& f) {
+  std::vector<double> q(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) q[static_cast<std::size_t>(f.id[i])] = f.mass[i] * f.H[i];
+  double s = 0;
+  for (double v : q) s += v;
+  return s;
+}
+
+}  // namespace
+
+TEST(ConductionClearyMonaghan1999, HarmonicMeanConductivity) {
+  EXPECT_DOUBLE_EQ(ConductionClearyMonaghan1999::pair_conductivity(1, 3), 2 * 1 * 3 / 4.0);
+  EXPECT_DOUBLE_EQ(ConductionClearyMonaghan1999::pair_conductivity(2, 2), 2);
+  EXPECT_EQ(ConductionClearyMonaghan1999::pair_conductivity(0, 0), 0);
+  EXPECT_EQ(ConductionClearyMonaghan1999::pair_conductivity(0, 5), 0);  // an insulator blocks the pair
+}
+
+TEST(ConductionClearyMonaghan1999, TwoParticlesOfTwoMaterialsByHand) {
+  // Particle a (k = 2, c = 3, rho0 = 1000) at T = 1, particle b (k = 6, c = 1.5, rho0 = 2000)
+  // at T = 0.25, 0.08 apart; summation density, no walls.
+  const double dx = 0.1, h = 1.5 * dx, r = 0.08;
+  SimulationConfig c = two_material_config(dx);
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.5 + 0.064, 0.5 + 0.048}}};
+  fl.phase = {0, 1};
+  fl.temperature = {1.0, 0.25};
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
+  const auto& f = s.fluid();
+  const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  const double sigma = w2(0, h) + w2(r, h), V = 1 / sigma;
+  const double eta2 = 1e-4 * h * h;
+  const double kbar = 2 * 2.0 * 6.0 / (2.0 + 6.0);  // 3
+  // m_a c_a dT_a/dt = 2 kbar V_a V_b (T_a - T_b) r dW/dr / (r^2 + eta^2)   (eq. 19 times m_a c_a)
+  const double q_a = 2 * kbar * V * V * (1.0 - 0.25) * r * dw2(r, h) / (r * r + eta2);
+  EXPECT_LT(q_a, 0);  // the hotter particle loses heat
+  EXPECT_NEAR(f.mass[a] * f.dHdt[a], q_a, 1e-12 * std::abs(q_a));
+  EXPECT_NEAR(f.mass[b] * f.dHdt[b], -q_a, 1e-12 * std::abs(q_a));
+  // In the paper's form: dT_a/dt = 4/(rho_a c_a) k_a k_b/(k_a + k_b) T_ab r dW/dr/(r^2+eta^2) V_b.
+  const double dTdt_a = 4 / (f.rho[a] * 3.0) * (2.0 * 6.0 / 8.0) * 0.75 * r * dw2(r, h) / (r * r + eta2) * V;
+  EXPECT_NEAR(f.dHdt[a] / 3.0, dTdt_a, 1e-12 * std::abs(dTdt_a));
+  // One step: H = c T kicked, T = H / c.
+  const double dt = s.dt();
+  EXPECT_NEAR(dt, c.thermal_factor * h * h * (2000 * 1.5 / 6.0), 1e-15);  // min rho c / k over phases: b's 500
+  s.step();
+  EXPECT_NEAR(f.T[a], f.H[a] / 3.0, 1e-15);
+  EXPECT_LT(f.T[a], 1.0);
+  EXPECT_GT(f.T[b], 0.25);
+}
+
+TEST(ConductionClearyMonaghan1999, FixedTemperatureWallPairByHand) {
+  // One fluid particle next to one wall particle of a fixed-temperature side (x_min, T = 2).
+  const double dx = 0.1, h = 1.5 * dx;
+  SimulationConfig c = two_material_config(dx);
+  c.phases.resize(1);
+  c.boundary[0] = {BoundaryKind::NoSlip, BoundaryKind::Open};
+  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "2", 0};
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.05, 0.5}}};
+  fl.phase = {0};
+  fl.temperature = {0.5};
+  cases::WallLattice<2> wl;
+  wl.x = {Vec<2>{{-0.05, 0.5}}};
+  wl.no_slip = {1};
+  wl.thermal_side = {0};
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, wl);
+  const auto& f = s.fluid();
+  const double r = 0.1, eta2 = 1e-4 * h * h;
+  const double sigma = w2(0, h) + w2(r, h), V = 1 / sigma;
+  // The wall particle has the lattice volume of the summation form, 1 / sigma_lattice.
+  double sigma_lattice = 0;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) sigma_lattice += w2(dx * std::hypot(i, j), h);
+  const double Vw = 1 / sigma_lattice;
+  const double q = 2 * 2.0 * V * Vw * (0.5 - 2.0) * r * dw2(r, h) / (r * r + eta2);
+  EXPECT_GT(q, 0);  // the hot wall heats the particle
+  EXPECT_NEAR(f.mass[0] * f.dHdt[0], q, 1e-12 * q);
+  EXPECT_EQ(s.walls().T[0], 2.0);
+}
+
+TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {
+  // A closed box, all sides adiabatic, two materials, a random temperature field; once with the
+  // particles still and once with a Boussinesq flow. The walls take the exchange-weighted mean
+  // temperature of their fluid neighbours, so no heat crosses them: Σ m H stays put to round-off.
+  for (bool flow : {false, true}) {
+    SimulationConfig c = two_material_config(0.05);
+    c.domain_max = {1, 1};
+    for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+    c.heat.conduction_only = !flow;
+    if (flow) {
+      c.phases[0].viscosity = 1;
+      c.phases[1].viscosity = 2;
+      c.phases[0].expansion = 0.01;
+      c.phases[1].expansion = 0.02;
+      c.heat.buoyancy = HeatConfig::Buoyancy::Boussinesq;
+      c.heat.weight = false;
+      c.gravity = {0, -10};
+    }
+    cases::FluidLattice<2> fl;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j) {
+        fl.x.push_back(Vec<2>{{(i + 0.5) * 0.05, (j + 0.5) * 0.05}});
+        fl.phase.push_back(i < 10 ? 0 : 1);
+        fl.temperature.push_back(u(rng));
+      }
+    WcsphSolver<2, WendlandC2<2>> s(c, fl, cases::fill_walls<2>(c));
+    const double q0 = total_heat(s.fluid());
+    double spread0 = 0;
+    for (double t : s.fluid().T) spread0 = std::max(spread0, std::abs(t - 0.5));
+    for (int k = 0; k < 50; ++k) s.step();
+    const double q1 = total_heat(s.fluid());
+    EXPECT_NEAR(q1, q0, 1e-12 * std::abs(q0)) << (flow ? "with flow" : "still");
+    double spread1 = 0;
+    for (double t : s.fluid().T) spread1 = std::max(spread1, std::abs(t - 0.5));
+    EXPECT_LT(spread1, spread0);  // and heat did flow (the field smoothed out)
+  }
+}
+
+TEST(HeatTransfer, FixedFluxWallPutsInItsFlux) {
+  // A box with a fixed flux q on y_min and adiabatic elsewhere: the heat rate into the fluid is
+  // q times the side's length (the ghost-gradient pairs sum to q per unit area, within the
+  // lattice's quadrature error).
+  SimulationConfig c = two_material_config(0.02);
+  c.phases.resize(1);
+  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.heat.walls[1][0] = {ThermalWallConfig::Kind::HeatFlux, "", 40.0};
+  c.regions = {RegionConfig{}};
+  c.regions[0].min = {0, 0};
+  c.regions[0].max = {1, 1};
+  c.heat.initial_temperature = "1 + x*y";
+  WcsphSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  double rate = 0;
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) rate += s.fluid().mass[i] * s.fluid().dHdt[i];
+  EXPECT_NEAR(rate, 40.0 * 1.0, 0.02 * 40.0);
+}
+
+TEST(HeatTransfer, BoussinesqBodyForce) {
+  EXPECT_DOUBLE_EQ(BoussinesqBuoyancy::factor(1, 0.01, 30, 20), 0.9);
+  EXPECT_DOUBLE_EQ(BoussinesqBuoyancy::factor(0, 0.01, 30, 20), -0.1);
+  EXPECT_EQ(BoussinesqBuoyancy::factor(1, 0, 30, 20), 1.0);  // exactly g without expansion
+  // A still, uniform fluid at rest without weight: only the buoyancy -beta (T - T_ref) g acts.
+  SimulationConfig c = two_material_config(0.1);
+  c.phases.resize(1);
+  c.phases[0].expansion = 0.5;
+  c.heat.conduction_only = false;
+  c.heat.buoyancy = HeatConfig::Buoyancy::Boussinesq;
+  c.heat.weight = false;
+  c.heat.reference_temperature = 1;
+  c.gravity = {0, -2};
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}};
+  fl.phase = {0};
+  fl.temperature = {3.0};
+  WcsphSolver<2, WendlandC2<2>> s(c, fl, {});
+  EXPECT_NEAR(s.fluid().a[0][1], -0.5 * (3.0 - 1.0) * -2.0, 1e-12);  // +2: the warm particle rises
+  EXPECT_EQ(s.fluid().a[0][0], 0.0);
+}
+
+TEST(HeatTransfer, ReferenceDensityFollowsTemperature) {
+  const TaitEos e{1000, 7, 1000 * 400.0 / 7, 0};
+  // A particle at the density rho0 (1 - beta (T - T_ref)) has the background pressure.
+  const double beta = 1e-3, T = 50, Tref = 20;
+  EXPECT_NEAR(ThermalReferenceDensitySzewc2011::pressure(e, 1000 * (1 - beta * (T - Tref)), beta, T, Tref), 0, 1e-9);
+  EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::pressure(e, 1000, beta, T, Tref), e.pressure(1000 / 0.97));
+  EXPECT_GT(ThermalReferenceDensitySzewc2011::pressure(e, 1000, beta, T, Tref), 0);  // warm fluid at rho0 is compressed
+}
