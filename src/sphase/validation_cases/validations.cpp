@@ -503,7 +503,9 @@ std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
 template <int D, class K>
 std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
   const SimulationConfig& cfg = lc.config;
-  SPHASE_REQUIRE(D == 2 && cfg.heat.enabled && cfg.heat.rayleigh > 0, "the cavity validation needs a 2-D case in the non-dimensional form");
+  SPHASE_REQUIRE(D == 2 && cfg.heat.enabled && cfg.phases.size() == 1 &&
+                     cfg.heat.walls[0][0].temperature == "1" && cfg.heat.walls[0][1].temperature == "0",
+                 "the cavity validation needs a 2-D one-phase case with T = 1 on x_min and T = 0 on x_max");
   WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
   const RunResult r = run_solver(s, ctx, lc);
   std::printf("%s: %s at t* = %.4g after %ld steps, %.3g s, %.3g fluid particle-steps/s (%zu fluid particles)\n",
@@ -545,8 +547,10 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
   rows.clear();
   for (std::size_t i = 0; i < vline.size(); ++i) rows.push_back({vline[i].x[1], vline[i].v[0], hline[i].x[0], hline[i].v[1]});
   write_csv(ctx.output / "midlines.csv", "y,u_on_x05,x,v_on_y05", rows);
-  write_meta(ctx.output, "cavity", {{"title", cfg.name + ": Ra = " + std::to_string(cfg.heat.rayleigh) + ", Pr = " +
-                                                  std::to_string(cfg.heat.prandtl) + ", t* = " + std::to_string(s.time())}});
+  char title[160];
+  std::snprintf(title, sizeof title, "%s (%dx%d): t* = %.3g", cfg.name.c_str(), int(std::lround(1 / cfg.dx)),
+                int(std::lround(1 / cfg.dx)), s.time());
+  write_meta(ctx.output, "cavity", {{"title", title}});
   plot("heated_cavity", ctx.output);
   return {{"steady_state_reached", double(r.steady), 1.0, 0.0, false},
           {"nu_mean_cold_wall", cold.mean, 4.519, 0.02, true},
@@ -583,6 +587,11 @@ const std::vector<Validation>& registry() {
        dispatch_case("heat_slab_inhomogeneous", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
       {"heated_cavity", "differentially heated cavity Ra=1e5 Pr=0.71 (paper Figs. 7-8): Nu and mid-line velocities vs de Vahl Davis",
        dispatch_case("heated_cavity", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return heated_cavity<D, K>(c, lc);
+         else { throw Error("the heated cavity validation is 2-D"); return std::vector<Check>{}; }
+       })},
+      {"heated_cavity_non_boussinesq", "the heated cavity with the non-Boussinesq reference-density form (Szewc et al. 2011)",
+       dispatch_case("heated_cavity_non_boussinesq", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
          if constexpr (D == 2) return heated_cavity<D, K>(c, lc);
          else { throw Error("the heated cavity validation is 2-D"); return std::vector<Check>{}; }
        })},
