@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -288,6 +289,26 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
   return 0;
 }
 
+/// The default thread count of run and validate: one thread per core that other work leaves
+/// free (measured over 0.1 s at start-up), at least one. On a shared machine a thread that
+/// shares its core with another process is preempted for whole time slices, far longer than a
+/// step of a small case, and every thread waits for it at the next barrier: two threads beside
+/// one busy process ran at 0.84 of one thread's speed (docs/performance.md). Results are
+/// deterministic for a given thread count, which is printed and stored in checkpoints;
+/// --threads N (or OMP_NUM_THREADS) fixes it.
+void threads_for_shared_machine() {
+  const int cores = io::available_cores();
+  if (cores < 2) return;
+  const double busy = io::busy_cores_of_others(0.1);
+  if (busy < 0) return;
+  const int held = static_cast<int>(std::floor(busy + 0.4));  // a core counts as held from 60 % busy
+  const int threads = std::clamp(cores - held, 1, cores);
+  if (threads == cores) return;
+  std::printf("sphase: note: other work keeps %.1f of the %d cores busy: running on %d thread%s (--threads N to choose)\n",
+              busy, cores, threads, threads == 1 ? "" : "s");
+  omp_set_num_threads(threads);
+}
+
 /// A count given on the command line ("--threads 4"), or an Error naming the option.
 long parse_count(const char* option, const std::string& text, long at_least) {
   long v = 0;
@@ -441,6 +462,8 @@ int main(int argc, char** argv) {
       }
       omp_set_num_threads(static_cast<int>(threads));
     }
+    else if ((run->parsed() || val->parsed()) && std::getenv("OMP_NUM_THREADS") == nullptr)
+      threads_for_shared_machine();
     // run and check stop at Ctrl-C/SIGTERM themselves (state written, or nothing written during
     // the particle build); the other subcommands keep the default (the process ends).
     if (run->parsed() || check->parsed()) io::install_interrupt_handler();

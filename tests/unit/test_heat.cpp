@@ -101,10 +101,12 @@ TEST(ConductionClearyMonaghan1999, FixedTemperatureWallPairByHand) {
   for (int i = -4; i <= 4; ++i)
     for (int j = -4; j <= 4; ++j) sigma_lattice += w2(dx * std::hypot(i, j), h);
   const double Vw = 1 / sigma_lattice;
-  const double q = 2 * 2.0 * V * Vw * (0.5 - 2.0) * r * dw2(r, h) / (r * r + eta2);
+  // The wall particle's mirror image in the wall x = 0 is the fluid particle itself, so its
+  // temperature is the odd continuation 2 T_s - T_fluid = 2 * 2 - 0.5.
+  EXPECT_DOUBLE_EQ(s.walls().T[0], 3.5);
+  const double q = 2 * 2.0 * V * Vw * (0.5 - 3.5) * r * dw2(r, h) / (r * r + eta2);
   EXPECT_GT(q, 0);  // the hot wall heats the particle
   EXPECT_NEAR(f.mass[0] * f.dHdt[0], q, 1e-12 * q);
-  EXPECT_EQ(s.walls().T[0], 2.0);
 }
 
 TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {

@@ -559,6 +559,55 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
           {"v_max_horizontal_midline", v_max, 68.59, 0.03, true}};
 }
 
+// ---------------------------------------------------------------------------------------------
+// 7. Onset of Rayleigh-Benard convection: growth or decay of a small perturbation of the
+// conduction profile at two Rayleigh numbers on either side of the linear-stability value
+// 1707.76 of rigid-rigid plates (Chandrasekhar 1961); the growth rate sigma of the kinetic
+// energy (E ~ exp(2 sigma t), fitted over t in [1, end]) is interpolated to sigma = 0.
+template <int D, class K>
+std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
+  const double ras[2] = {1500, 1900};
+  double sigma[2] = {0, 0};
+  std::vector<std::vector<double>> series;
+  for (int k = 0; k < 2; ++k) {
+    Context sub = ctx;
+    sub.sets.push_back("heat.nondimensional.rayleigh=" + std::to_string(ras[k]));
+    sub.sets.push_back("time.end=3");
+    sub.sets.push_back("eos.sound_speed=100");
+    sub.output = ctx.output / ("ra" + std::to_string(int(ras[k])));
+    const auto lc = load("rayleigh_benard", sub);
+    WcsphSolver<D, K> s(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
+    fs::create_directories(sub.output);
+    std::vector<double> t, loge;
+    series.reserve(series.size() + 64);
+    run_solver(s, sub, lc, [&](const WcsphSolver<D, K>& sv) {
+      const double e = summarise(sv.fluid(), sv.eos()).kinetic_energy;
+      series.push_back({sv.time(), e, ras[k]});
+      if (sv.time() >= 1.0 - 1e-9 && e > 0) { t.push_back(sv.time()); loge.push_back(std::log(e)); }
+    });
+    // Least-squares slope of log E against t.
+    const double n = double(t.size());
+    double st = 0, sl = 0, stt = 0, stl = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) { st += t[i]; sl += loge[i]; stt += t[i] * t[i]; stl += t[i] * loge[i]; }
+    sigma[k] = 0.5 * (n * stl - st * sl) / (n * stt - st * st);
+    std::printf("%s: Ra = %g: kinetic-energy growth rate 2 sigma = %.4g, sigma = %.4g (in units of a/L^2)\n",
+                ctx.name.c_str(), ras[k], 2 * sigma[k], sigma[k]);
+  }
+  const double ra_c = ras[0] - sigma[0] * (ras[1] - ras[0]) / (sigma[1] - sigma[0]);
+  std::printf("%s: critical Rayleigh number by interpolation %.1f (linear stability 1707.76)\n", ctx.name.c_str(), ra_c);
+  // Both runs have the same output times: one row per time, log E of each.
+  std::vector<std::vector<double>> rows;
+  const std::size_t half = series.size() / 2;
+  for (std::size_t i = 0; i < half && i + half < series.size(); ++i)
+    rows.push_back({series[i][0], std::log(std::max(series[i][1], 1e-300)), std::log(std::max(series[i + half][1], 1e-300))});
+  write_csv(ctx.output / "series.csv", "t,log_kinetic_energy_ra1500,log_kinetic_energy_ra1900", rows);
+  write_meta(ctx.output, "series", {{"title", "Rayleigh-Benard onset: ln E of a small perturbation (E ~ exp(2 sigma t))"}});
+  plot("timeseries", ctx.output);
+  return {{"decays_below_onset_ra1500", double(sigma[0] < 0), 1.0, 0.0, false},
+          {"grows_above_onset_ra1900", double(sigma[1] > 0), 1.0, 0.0, false},
+          {"critical_rayleigh", ra_c, 1707.76, 0.03, true}};
+}
+
 template <class F>
 Body dispatch_case(std::string case_name, F f) {
   return [case_name, f](Context& ctx) {
@@ -595,6 +644,8 @@ const std::vector<Validation>& registry() {
          if constexpr (D == 2) return heated_cavity<D, K>(c, lc);
          else { throw Error("the heated cavity validation is 2-D"); return std::vector<Check>{}; }
        })},
+      {"rayleigh_benard_onset", "onset of Rayleigh-Benard convection: growth/decay at Ra = 1500 and 1900, critical Ra vs 1707.76",
+       dispatch_case("rayleigh_benard", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_benard_onset<D, K>(c, lc); })},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };

@@ -156,8 +156,6 @@ class WcsphHuAdams2006 {
                                           ? cases::Expression::parse(w.temperature, vars)
                                           : cases::Expression::parse("0", vars));
           fixed_temperature_.push_back(w.kind == ThermalWallConfig::Kind::Temperature);
-          wall_time_dependent_ = wall_time_dependent_ || (w.kind == ThermalWallConfig::Kind::Temperature &&
-                                                          uses_time(w.temperature));
         }
     }
   }
@@ -171,7 +169,6 @@ class WcsphHuAdams2006 {
       const ThermalWallConfig* c = side >= 0 ? &s.cfg.heat.walls[side / 2][side % 2] : nullptr;
       w.q[k] = c && c->kind == ThermalWallConfig::Kind::HeatFlux ? c->heat_flux : 0;
     }
-    set_wall_temperatures(s, s.time);
   }
 
   const std::vector<TaitEos>& eos() const { return eos_; }
@@ -336,7 +333,7 @@ class WcsphHuAdams2006 {
 
   // The passes at the current positions.
   void run_passes(System& s) {
-    if (wall_time_dependent_) set_wall_temperatures(s, s.time);
+    if (s.cfg.heat.enabled) set_wall_temperatures(s, s.time);
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
       if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
       else evaluate_with<ForceSrc, First, ForceTerms...>(s);
@@ -410,26 +407,41 @@ class WcsphHuAdams2006 {
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + heat.pairs();
   }
 
-  // Whether a temperature expression uses the time t.
-  static bool uses_time(const std::string& text) {
-    try {
-      (void)cases::Expression::parse(text, D == 2 ? std::vector<std::string>{"x", "y"}
-                                                  : std::vector<std::string>{"x", "y", "z"});
-      return false;
-    } catch (const Error&) {
-      return true;
-    }
-  }
-
-  // Wall temperatures of the fixed-temperature sides at time t.
+  // Wall temperatures of the fixed-temperature sides at time t: the odd (antisymmetric)
+  // continuation of the fluid's temperature through the wall, T_w = 2 T_s − T̃(x_m), with T_s
+  // the side's temperature at the wall point nearest the particle and T̃ the fluid temperature
+  // (Shepard interpolation) at the particle's mirror image x_m in the wall. A linear profile
+  // then continues exactly into the wall, so the fluid next to it feels the wall's temperature
+  // at the wall surface; with every wall particle simply at T_s the near-wall gradient was too
+  // weak (the fluid layer lost part of ΔT: 10 % lower effective Rayleigh number, docs/validation.md).
   void set_wall_temperatures(System& s, Real t) const {
     WallSet<D>& w = s.walls;
-    std::array<double, D + 1> at{};
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) continue;
-      for (int d = 0; d < D; ++d) at[d] = w.x[k][d];
+    const FluidSet<D>& f = s.fluid;
+    const auto& cfg = s.cfg;
+    const Real support = s.support;
+    const std::size_t nw = w.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nw; ++k) {
+      const auto side = static_cast<std::size_t>(w.thermal_side[k]);
+      if (!fixed_temperature_[side]) continue;
+      std::array<double, D + 1> at{};
+      VecD xm = w.x[k];
+      for (int d = 0; d < D; ++d) {
+        const Real lo = cfg.domain_min[d], hi = cfg.domain_max[d];
+        at[d] = std::clamp(w.x[k][d], lo, hi);
+        if (w.x[k][d] < lo) xm[d] = 2 * lo - w.x[k][d];
+        else if (w.x[k][d] > hi) xm[d] = 2 * hi - w.x[k][d];
+      }
       at[D] = t;
-      w.T[k] = wall_temperature_[static_cast<std::size_t>(w.thermal_side[k])](std::span<const double>(at.data(), at.size()));
+      const Real t_s = wall_temperature_[side](std::span<const double>(at.data(), at.size()));
+      Real num = 0, den = 0;
+      if (s.lists_built)
+        s.fluid_cells.for_each_neighbor(xm, f.x, support, [&](std::uint32_t b, const VecD&, Real r2) {
+          const Real wv = s.kernel.value(std::sqrt(r2)) * f.vol[b];
+          num += wv * f.T[b];
+          den += wv;
+        });
+      w.T[k] = den > 0 ? 2 * t_s - num / den : t_s;
     }
   }
 
@@ -610,7 +622,6 @@ class WcsphHuAdams2006 {
   Real diffusion_time_ = std::numeric_limits<Real>::infinity();  // min over phases of ρ c / k [s/m²]
   std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)
   std::vector<char> fixed_temperature_;  // per side: a fixed temperature (else T_w from the fluid)
-  bool wall_time_dependent_ = false;
 };
 
 }  // namespace sphase
