@@ -562,13 +562,17 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
 // ---------------------------------------------------------------------------------------------
 // 7. Onset of Rayleigh-Benard convection: growth or decay of a small perturbation of the
 // conduction profile at two Rayleigh numbers on either side of the linear-stability value
-// 1707.76 of rigid-rigid plates (Chandrasekhar 1961); the growth rate sigma of the kinetic
-// energy (E ~ exp(2 sigma t), fitted over t in [1, end]) is interpolated to sigma = 0.
+// 1707.76 of rigid-rigid plates (Chandrasekhar 1961). The perturbation's amplitude is its
+// projection on the roll mode of the case's initial perturbation, in either horizontal phase
+// (a periodic layer lets the rolls drift),
+//   B(t) = |Σ_b V_b (T_b − (1 − y_b)) sin(π y_b) e^{iπ x_b}|,
+// (sound waves of the start, uniform along x, do not project on it); its growth rate sigma
+// (B ~ exp(sigma t), least squares of ln |B| over t in [1, end]) is interpolated to sigma = 0.
 template <int D, class K>
 std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
   const double ras[2] = {1500, 1900};
   double sigma[2] = {0, 0};
-  std::vector<std::vector<double>> series;
+  std::vector<std::vector<double>> series[2];
   for (int k = 0; k < 2; ++k) {
     Context sub = ctx;
     sub.sets.push_back("heat.nondimensional.rayleigh=" + std::to_string(ras[k]));
@@ -578,30 +582,32 @@ std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
     const auto lc = load("rayleigh_benard", sub);
     WcsphSolver<D, K> s(lc.config, cases::fill_fluid<D>(lc.config), cases::fill_walls<D>(lc.config));
     fs::create_directories(sub.output);
-    std::vector<double> t, loge;
-    series.reserve(series.size() + 64);
+    std::vector<double> t, logb;
     run_solver(s, sub, lc, [&](const WcsphSolver<D, K>& sv) {
-      const double e = summarise(sv.fluid(), sv.eos()).kinetic_energy;
-      series.push_back({sv.time(), e, ras[k]});
-      if (sv.time() >= 1.0 - 1e-9 && e > 0) { t.push_back(sv.time()); loge.push_back(std::log(e)); }
+      const auto& f = sv.fluid();
+      double bc = 0, bs = 0;
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const double dT = f.vol[i] * (f.T[i] - (1 - f.x[i][1])) * std::sin(pi * f.x[i][1]);
+        bc += dT * std::cos(pi * f.x[i][0]);
+        bs += dT * std::sin(pi * f.x[i][0]);
+      }
+      const double b = std::hypot(bc, bs);
+      series[k].push_back({sv.time(), std::log(std::max(std::abs(b), 1e-300))});
+      if (sv.time() >= 1.0 - 1e-9) { t.push_back(sv.time()); logb.push_back(std::log(std::abs(b))); }
     });
-    // Least-squares slope of log E against t.
     const double n = double(t.size());
     double st = 0, sl = 0, stt = 0, stl = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) { st += t[i]; sl += loge[i]; stt += t[i] * t[i]; stl += t[i] * loge[i]; }
-    sigma[k] = 0.5 * (n * stl - st * sl) / (n * stt - st * st);
-    std::printf("%s: Ra = %g: kinetic-energy growth rate 2 sigma = %.4g, sigma = %.4g (in units of a/L^2)\n",
-                ctx.name.c_str(), ras[k], 2 * sigma[k], sigma[k]);
+    for (std::size_t i = 0; i < t.size(); ++i) { st += t[i]; sl += logb[i]; stt += t[i] * t[i]; stl += t[i] * logb[i]; }
+    sigma[k] = (n * stl - st * sl) / (n * stt - st * st);
+    std::printf("%s: Ra = %g: growth rate of the roll mode sigma = %.4g (in units of a/L^2)\n", ctx.name.c_str(), ras[k], sigma[k]);
   }
   const double ra_c = ras[0] - sigma[0] * (ras[1] - ras[0]) / (sigma[1] - sigma[0]);
   std::printf("%s: critical Rayleigh number by interpolation %.1f (linear stability 1707.76)\n", ctx.name.c_str(), ra_c);
-  // Both runs have the same output times: one row per time, log E of each.
   std::vector<std::vector<double>> rows;
-  const std::size_t half = series.size() / 2;
-  for (std::size_t i = 0; i < half && i + half < series.size(); ++i)
-    rows.push_back({series[i][0], std::log(std::max(series[i][1], 1e-300)), std::log(std::max(series[i + half][1], 1e-300))});
-  write_csv(ctx.output / "series.csv", "t,log_kinetic_energy_ra1500,log_kinetic_energy_ra1900", rows);
-  write_meta(ctx.output, "series", {{"title", "Rayleigh-Benard onset: ln E of a small perturbation (E ~ exp(2 sigma t))"}});
+  for (std::size_t i = 0; i < std::min(series[0].size(), series[1].size()); ++i)
+    rows.push_back({series[0][i][0], series[0][i][1], series[1][i][1]});
+  write_csv(ctx.output / "series.csv", "t,ln_mode_amplitude_ra1500,ln_mode_amplitude_ra1900", rows);
+  write_meta(ctx.output, "series", {{"title", "Rayleigh-Benard onset: ln |B| of the roll mode (B ~ exp(sigma t))"}});
   plot("timeseries", ctx.output);
   return {{"decays_below_onset_ra1500", double(sigma[0] < 0), 1.0, 0.0, false},
           {"grows_above_onset_ra1900", double(sigma[1] > 0), 1.0, 0.0, false},
