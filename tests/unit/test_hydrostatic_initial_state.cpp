@@ -91,3 +91,18 @@ TEST(HydrostaticInitialState, ThreeDColumnsAlongZ) {
     EXPECT_NEAR(eos[0].pressure(rho[i]), pb + rl * g * depth, 1e-6 * (pb + rl * g * depth)) << "z = " << x[i][2];
   }
 }
+
+TEST(HydrostaticInitialState, BuoyancyWeightsAndReferenceDensityScales) {
+  // A uniform weight factor 0.5 is the column under g/2; a negative factor (warm fluid without
+  // the weight) makes the pressure fall downwards; a scale s multiplies each density by s.
+  const std::vector<Vec<2>> x{{0.05, 0.35}, {0.05, 0.25}, {0.05, 0.15}, {0.05, 0.05}};
+  const std::vector<std::int32_t> ph{0, 0, 0, 0};
+  const auto half = cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -2.0}, 0.1, 50, {0.5, 0.5, 0.5, 0.5});
+  const auto g1 = cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -1.0}, 0.1, 50);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(half[i], g1[i], 1e-12 * g1[i]);
+  const auto up = cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -1.0}, 0.1, 50, {-1, -1, -1, -1});
+  EXPECT_LT(up[3], up[2]);
+  EXPECT_LT(up[2], up[0]);
+  const auto scaled = cases::hydrostatic_densities<2>(x, ph, two_phases(), {0.0, -1.0}, 0.1, 50, {}, {0.9, 0.9, 0.9, 0.9});
+  EXPECT_NEAR(scaled[0], 0.9 * two_phases()[0].density(50 + 0.5 * 0.1 * 1.0 * scaled[0]), 1e-6 * scaled[0]);
+}

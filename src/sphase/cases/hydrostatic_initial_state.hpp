@@ -25,10 +25,14 @@ namespace sphase::cases {
 /// (the other components zero), the pressure p_top at the top of every column (the lid or free
 /// surface, half a spacing above the top particle). Below an empty gap in a column the integral
 /// starts again from p_top (the part below has a free surface of its own).
+/// With heat transfer, `weight[i]` is the factor φ_i on g of particle i (Boussinesq:
+/// 1 − β (T − T_ref), or −β (T − T_ref) without the weight) and `scale[i]` the factor s_i on
+/// its reference density (non-Boussinesq: ρ = s_i ρ_EOS(p)); empty: 1.
 template <int D>
 std::vector<Real> hydrostatic_densities(const std::vector<Vec<D>>& x, const std::vector<std::int32_t>& phase,
                                         const std::vector<TaitEos>& eos, const std::vector<Real>& g, Real dx,
-                                        Real p_top) {
+                                        Real p_top, const std::vector<Real>& weight = {},
+                                        const std::vector<Real>& scale = {}) {
   int axis = -1;
   for (int d = 0; d < D; ++d)
     if (g[d] != 0) {
@@ -46,8 +50,12 @@ std::vector<Real> hydrostatic_densities(const std::vector<Vec<D>>& x, const std:
     columns[key].push_back(i);
   }
   std::vector<Real> rho(x.size());
-  // ρ at pressure p for a phase; the column integral uses each half cell's own phase.
-  auto density = [&](std::int32_t ph, Real p) { return eos[static_cast<std::size_t>(ph)].density(p); };
+  // ρ at pressure p of particle i; the column integral uses each half cell's own particle.
+  auto rho_of = [&](std::size_t i, Real p) {
+    return eos[static_cast<std::size_t>(phase[i])].density(p) * (scale.empty() ? Real(1) : scale[i]);
+  };
+  // Weight per unit volume and length: ρ φ |g|.
+  auto weight_of = [&](std::size_t i, Real p) { return rho_of(i, p) * (weight.empty() ? Real(1) : weight[i]) * g_abs; };
   for (auto& [key, idx] : columns) {
     std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return up * x[a][axis] > up * x[b][axis]; });
     Real p = p_top;
@@ -60,18 +68,18 @@ std::vector<Real> hydrostatic_densities(const std::vector<Vec<D>>& x, const std:
                                                    << gap << " apart in a column (lattice spacing " << dx << ")");
       if (k > 0 && gap < 1.5 * dx) {
         const std::size_t j = idx[k - 1];
-        p += 0.5 * gap * g_abs * density(phase[j], p);
+        p += 0.5 * gap * weight_of(j, p);
         // Fixed-point iterations for ρ(p) over the lower half cell.
         Real pl = p;
-        for (int it = 0; it < 3; ++it) pl = p + 0.5 * gap * g_abs * density(phase[i], 0.5 * (p + pl));
+        for (int it = 0; it < 3; ++it) pl = p + 0.5 * gap * weight_of(i, 0.5 * (p + pl));
         p = pl;
       } else {  // top of a column, or of a part below an empty gap (a free surface of its own)
         p = p_top;
         Real pl = p;
-        for (int it = 0; it < 3; ++it) pl = p + 0.5 * dx * g_abs * density(phase[i], 0.5 * (p + pl));
+        for (int it = 0; it < 3; ++it) pl = p + 0.5 * dx * weight_of(i, 0.5 * (p + pl));
         p = pl;
       }
-      rho[i] = density(phase[i], p);
+      rho[i] = rho_of(i, p);
     }
   }
   return rho;

@@ -6,7 +6,8 @@
 //   Q_w = −Σ_a Q_aw  (heat into wall particle w) [W] (per unit depth in 2-D),
 //   q(s) = Σ_{w in the bin of s} Q_w / Δs  along the side's tangential coordinate s [W/m],
 //   Nu(s) = q(s) L / (k ΔT),  Nu_mean = Σ_w Q_w L / (k ΔT A_side)  (A_side: side length in 2-D).
-// Corner particles, which carry the side's condition, fall into its first or last bin.
+// Corner particles, which carry the side's condition but lie beyond its extent, count in the
+// mean and in no local bin.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -57,9 +58,11 @@ WallNusselt wall_nusselt(const WallSet<D>& w, const std::vector<Real>& inflow, i
   WallNusselt out;
   for (std::size_t kw = 0; kw < w.size(); ++kw) {
     if (w.thermal_side[kw] != side) continue;
+    out.total += inflow[kw];
+    // Corner particles lie beyond the side's extent: in the mean, not in a local bin.
+    if (w.x[kw][along] < lo || w.x[kw][along] > hi) continue;
     const int b = std::clamp(static_cast<int>(std::floor((w.x[kw][along] - lo) / ds)), 0, nb - 1);
     q[static_cast<std::size_t>(b)] += inflow[kw];
-    out.total += inflow[kw];
   }
   for (int b = 0; b < nb; ++b) {
     out.s.push_back(lo + (b + 0.5) * ds);

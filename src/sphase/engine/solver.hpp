@@ -198,9 +198,22 @@ class Solver {
     f.resize(lattice.x.size());
     // Initial density: ρ0 of the phase (at rest, p = p_bg everywhere) or hydrostatic; the mass
     // is that density times the particle's lattice volume either way.
+    // With heat transfer the weight of a particle is φ m g (Boussinesq) and its reference
+    // density s ρ0 (non-Boussinesq), both from its initial temperature.
+    std::vector<Real> weight, scale;
+    if (cfg.hydrostatic_start && cfg.heat.enabled && cfg.heat.buoyancy != HeatConfig::Buoyancy::None) {
+      const HeatConfig& heat = cfg.heat;
+      const bool boussinesq = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq;
+      for (std::size_t i = 0; i < lattice.x.size(); ++i) {
+        const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - heat.reference_temperature;
+        weight.push_back(boussinesq ? (heat.weight ? 1 : 0) - beta * dT : 1);
+        scale.push_back(boussinesq ? 1 : 1 - beta * dT);
+      }
+    }
     const std::vector<Real> rho_start =
         cfg.hydrostatic_start
-            ? cases::hydrostatic_densities<D>(lattice.x, lattice.phase, eos, cfg.gravity, cfg.dx, cfg.background_pressure)
+            ? cases::hydrostatic_densities<D>(lattice.x, lattice.phase, eos, cfg.gravity, cfg.dx, cfg.background_pressure,
+                                              weight, scale)
             : std::vector<Real>{};
     for (std::size_t i = 0; i < lattice.x.size(); ++i) {
       const int ph = lattice.phase[i];

@@ -352,7 +352,9 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
     c.gravity.assign(static_cast<std::size_t>(c.dim), 0.0);
     c.gravity[up] = -h.rayleigh * h.prandtl / (L * L * L);
   }
-  if (h.buoyancy == HeatConfig::Buoyancy::Boussinesq && !h.weight) c.hydrostatic_start = false;
+  // The non-dimensional form starts in hydrostatic balance with its buoyancy when the
+  // vertical axis has walls (docs/heat-transfer.md); body_force.initial_pressure decides otherwise.
+  if (nondim) c.hydrostatic_start = c.boundary[static_cast<std::size_t>(c.dim - 1)][0] != BoundaryKind::Periodic;
 
   bool any_k = false;
   for (const auto& p : c.phases) any_k = any_k || p.conductivity > 0;
