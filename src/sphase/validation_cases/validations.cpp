@@ -566,8 +566,9 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
 // projection on the roll mode of the case's initial perturbation, in either horizontal phase
 // (a periodic layer lets the rolls drift),
 //   B(t) = |Σ_b V_b (T_b − (1 − y_b)) sin(π y_b) e^{iπ x_b}|,
-// (sound waves of the start, uniform along x, do not project on it); its growth rate sigma
-// (B ~ exp(sigma t), least squares of ln |B| over t in [1, end]) is interpolated to sigma = 0.
+// (sound waves, uniform along x, do not project on it); its growth rate sigma (B ~ exp(sigma t),
+// least squares of ln |B| through its local maxima over t in [1, end]: B oscillates about its
+// trend) is interpolated to sigma = 0. The start is in hydrostatic balance with the buoyancy.
 template <int D, class K>
 std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
   const double ras[2] = {1500, 1900};
@@ -595,11 +596,18 @@ std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
       series[k].push_back({sv.time(), std::log(std::max(std::abs(b), 1e-300))});
       if (sv.time() >= 1.0 - 1e-9) { t.push_back(sv.time()); logb.push_back(std::log(std::abs(b))); }
     });
-    const double n = double(t.size());
+    // The amplitude oscillates about its exponential trend (period about 0.6 L^2/a): fit the
+    // trend through its local maxima.
+    std::vector<double> tm, lm;
+    for (std::size_t i = 1; i + 1 < t.size(); ++i)
+      if (logb[i] >= logb[i - 1] && logb[i] >= logb[i + 1]) { tm.push_back(t[i]); lm.push_back(logb[i]); }
+    if (tm.size() < 2) { tm = t; lm = logb; }
+    const double n = double(tm.size());
     double st = 0, sl = 0, stt = 0, stl = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) { st += t[i]; sl += logb[i]; stt += t[i] * t[i]; stl += t[i] * logb[i]; }
+    for (std::size_t i = 0; i < tm.size(); ++i) { st += tm[i]; sl += lm[i]; stt += tm[i] * tm[i]; stl += tm[i] * lm[i]; }
     sigma[k] = (n * stl - st * sl) / (n * stt - st * st);
-    std::printf("%s: Ra = %g: growth rate of the roll mode sigma = %.4g (in units of a/L^2)\n", ctx.name.c_str(), ras[k], sigma[k]);
+    std::printf("%s: Ra = %g: growth rate of the roll mode sigma = %.4g (in units of a/L^2), from %zu local maxima of ln|B|\n",
+                ctx.name.c_str(), ras[k], sigma[k], tm.size());
   }
   const double ra_c = ras[0] - sigma[0] * (ras[1] - ras[0]) / (sigma[1] - sigma[0]);
   std::printf("%s: critical Rayleigh number by interpolation %.1f (linear stability 1707.76)\n", ctx.name.c_str(), ra_c);
