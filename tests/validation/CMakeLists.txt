@@ -18,11 +18,10 @@ sphase_add_validation(smoke_3d 300 validation)
 sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 sphase_add_validation(heat_slab 300 validation)
 sphase_add_validation(heat_slab_inhomogeneous 300 validation)
-# The heated cavity and the onset of Rayleigh-Benard convection miss some of their targets
-# (docs/validation.md): run by hand, not in CI.
+sphase_add_validation(rayleigh_benard_onset 900 validation)
+# The heated cavity misses some of its targets (docs/validation.md): run by hand, not in CI.
 sphase_add_validation(heated_cavity 1800 slow)
 sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)
-sphase_add_validation(rayleigh_benard_onset 1800 slow)
 
 # Every built-in case runs a few steps.
 file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
