@@ -57,6 +57,20 @@ sphase_run(run ${WORK}/no_output.toml --quiet --set time.end=0.06 --output ${WOR
 sphase_run(run --restart ${WORK}/no_output/checkpoint.h5 --set time.end=0.1 --quiet)
 expect_same_outputs(${WORK}/no_output ${WORK}/no_output_full)
 
+# Heat transfer: the heated cavity (non-dimensional form, Boussinesq, mirrored wall
+# temperatures, steady-state test switched off) and the conduction-only slab continue bit for bit.
+set(cavity heated_cavity --quiet --set particles.resolution=20 --set output.interval=0.002
+    --set output.diagnostics_interval=0.001 --set time.steady_tolerance=0)
+sphase_run(run ${cavity} --set time.end=0.006 --output ${WORK}/cavity_full)
+sphase_run(run ${cavity} --set time.end=0.004 --output ${WORK}/cavity_part)
+sphase_run(run --restart ${WORK}/cavity_part/checkpoint.h5 --set time.end=0.006 --quiet)
+expect_same_outputs(${WORK}/cavity_part ${WORK}/cavity_full)
+set(slab heat_slab --quiet --set particles.resolution=20)
+sphase_run(run ${slab} --set time.end=4 --output ${WORK}/slab_full)
+sphase_run(run ${slab} --set time.end=2 --output ${WORK}/slab_part)
+sphase_run(run --restart ${WORK}/slab_part/checkpoint.h5 --set time.end=4 --quiet)
+expect_same_outputs(${WORK}/slab_part ${WORK}/slab_full)
+
 # Errors: a key that would change the run, a missing file, a file that is not a checkpoint.
 execute_process(COMMAND ${SPHASE} run --restart ${WORK}/part/checkpoint.h5 --set particles.resolution=30
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -324,7 +324,9 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
   h.conduction_only = heat->boolean("conduction_only", false);
   if (heat->has("weight") && h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
     heat->fail("weight", "applies to buoyancy = \"boussinesq\" only");
-  h.weight = heat->boolean("weight", true);
+  if (nondim && heat->has("weight")) heat->fail("weight", "the non-dimensional form (eq. 38) has no weight term; remove the key");
+  // Read (and so stored with the run's parameters) only where it applies.
+  h.weight = nondim ? false : (h.buoyancy == HeatConfig::Buoyancy::Boussinesq ? heat->boolean("weight", true) : true);
   if (h.conduction_only && h.buoyancy != HeatConfig::Buoyancy::None)
     heat->fail("buoyancy", "a conduction-only case has no flow: remove buoyancy or conduction_only");
 
@@ -338,7 +340,6 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
                                        std::to_string(c.phases.size()) + " phases");
     if (h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
       heat->fail("buoyancy", "heat.nondimensional is the Boussinesq form of eqs. 37-40: set buoyancy = \"boussinesq\"");
-    if (heat->has("weight")) heat->fail("weight", "the non-dimensional form (eq. 38) has no weight term; remove the key");
     if (body_force && body_force->has("gravity"))
       body_force->fail("gravity", "is set by heat.nondimensional (Ra Pr along -y in 2-D, -z in 3-D); remove it");
     h.weight = false;
@@ -484,7 +485,11 @@ SimulationConfig read_case(CaseDocument& doc) {
     p.density = ph.real("density", {}, Range::positive());
     const bool dyn = ph.has("viscosity"), kin = ph.has("kinematic_viscosity");
     if (dyn && kin) ph.fail("kinematic_viscosity", "give either 'viscosity' (dynamic, Pa s) or 'kinematic_viscosity' (m^2/s), not both");
-    if (kin) p.viscosity = ph.real("kinematic_viscosity", {}, Range::non_negative()) * p.density;
+    if (nondim && (dyn || kin))
+      ph.fail(dyn ? "viscosity" : "kinematic_viscosity",
+              "is set by heat.nondimensional (Ra, Pr: paper eqs. 37-40, with a = 1, nu = Pr, beta = 1); remove it");
+    if (nondim) p.viscosity = 0;  // set from Pr below (not written back: the stored case stays re-readable)
+    else if (kin) p.viscosity = ph.real("kinematic_viscosity", {}, Range::non_negative()) * p.density;
     else p.viscosity = ph.real("viscosity", 0.0, Range::non_negative());
     p.gamma = ph.real("gamma", 7.0, Range::at_least(1.0));
     if (heat && !nondim) {
@@ -571,8 +576,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (c.heat.enabled) c.thermal_factor = time.real("thermal_factor", 0.125, {0.0, 1.0, true, false});
   else if (time.has("thermal_factor")) time.fail("thermal_factor", "is used only with heat transfer: add a [heat] table");
   c.steady_tolerance = time.real("steady_tolerance", 0.0, Range::between(0.0, 1.0));
-  if (c.steady_tolerance > 0) c.steady_window = time.real("steady_window", {}, Range::positive());
-  else if (time.has("steady_window")) time.fail("steady_window", "is used only with time.steady_tolerance > 0");
+  // The window may stay in a case whose test is switched off (--set time.steady_tolerance=0).
+  if (c.steady_tolerance > 0 || time.has("steady_window")) c.steady_window = time.real("steady_window", {}, Range::positive());
   c.dt_max = time.real("max_dt", 0.0, Range::non_negative());
   c.max_steps = static_cast<long>(time.integer("max_steps", 0, Range::non_negative()));
   c.damping_until = time.real("damping_until", 0.0, Range::non_negative());

@@ -139,6 +139,7 @@ std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg) {
   for (int d = 0; d < cfg.dim; ++d) cols.push_back(std::string("momentum_") + axes[d]);
   cols.push_back("max_speed");
   for (const auto& ph : cfg.phases) cols.push_back("max_density_deviation_" + ph.name);
+  if (cfg.heat.enabled) cols.push_back("total_heat");
   return cols;
 }
 

@@ -22,6 +22,7 @@
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/io/csv_log.hpp"
 #include "sphase/io/interrupt.hpp"
+#include "sphase/io/output_folder.hpp"
 #include "sphase/io/particle_output.hpp"
 #include "sphase/io/progress.hpp"
 #include "sphase/io/vtk_writer.hpp"
@@ -200,12 +201,7 @@ class Runner {
     } else {
       pvd_.emplace(pvd_file);
     }
-    std::vector<std::string> cols{"time", "dt", "step", "kinetic_energy", "total_mass"};
-    const char* axes[] = {"x", "y", "z"};
-    for (int d = 0; d < D; ++d) cols.push_back(std::string("momentum_") + axes[d]);
-    cols.push_back("max_speed");
-    for (const auto& ph : s_.config().phases) cols.push_back("max_density_deviation_" + ph.name);
-    if (s_.config().heat.enabled) cols.push_back("total_heat");
+    const std::vector<std::string> cols = io::diagnostics_columns(s_.config());  // one list, also checked before a restart
     const auto csv_file = opt_.output_dir / "diagnostics.csv";
     if (opt_.restart && std::filesystem::exists(csv_file)) {
       diag_.emplace(io::CsvLog::load(csv_file));
