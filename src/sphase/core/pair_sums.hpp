@@ -18,6 +18,15 @@ struct number_density { template <int D> using type = Real; static constexpr std
 struct velocity_divergence { template <int D> using type = Real; static constexpr std::string_view name = "velocity_divergence"; };
 /// Σ_b m_a a_ab, the pair forces on a particle [kg m/s²] (per unit depth in 2-D).
 struct force { template <int D> using type = Vec<D>; static constexpr std::string_view name = "force"; };
+// Interface fields of surface tension (paper eqs. 25-27):
+/// Σ_b c_b W_ab and Σ_b W_ab over fluid particles (self included): the smoothed colour is their ratio [1/m^D].
+struct colour_weight { template <int D> using type = Real; static constexpr std::string_view name = "colour_weight"; };
+struct fluid_weight { template <int D> using type = Real; static constexpr std::string_view name = "fluid_weight"; };
+/// Σ_b (c̃_b − c̃_a) ∇_a W_ab V_b, the interface normal (eq. 26) [1/m].
+struct colour_gradient { template <int D> using type = Vec<D>; static constexpr std::string_view name = "colour_gradient"; };
+/// Σ_b N_b (n̂_b − n̂_a)·∇_a W_ab V_b [1/m] and Σ_b N_b W_ab V_b [-]: the curvature's divergence and its normalisation.
+struct normal_divergence { template <int D> using type = Real; static constexpr std::string_view name = "normal_divergence"; };
+struct reliable_weight { template <int D> using type = Real; static constexpr std::string_view name = "reliable_weight"; };
 }  // namespace sum
 
 /// Compile-time list of summed quantities.

@@ -30,6 +30,11 @@ namespace sphase {
   X(vol, Real, "m^3", "volume", "particle volume V = m/rho = 1/sum_b W_ab")                      \
   X(p, Real, "Pa", "pressure", "pressure")                                                       \
   X(phase, std::int32_t, "-", "phase", "phase index into the case's phase list")                 \
+  /* Interface fields (surface tension, paper eqs. 25-27): */                                    \
+  X(colour, Real, "-", "colour", "smoothed colour c~ of the surface-tension phase pair (eq. 25)") \
+  X(normal, VecD, "1/m", "interface_normal", "interface normal n = grad c~ (eq. 26); 0 where unreliable (Morris 2000)") \
+  X(unit_normal, VecD, "-", "unit_normal", "n / |n| where n is reliable, else 0")                   \
+  X(curvature, Real, "1/m", "curvature", "interface curvature kappa = -div(unit normal) (eq. 27)")  \
   X(id, std::int64_t, "-", "id", "particle identifier, unique over the run and its restarts")
 
 #define SPHASE_WALL_FIELDS(X)                                                                    \

@@ -37,6 +37,13 @@ struct RegionConfig {
   std::vector<RegionConfig> parts;     // Union
 };
 
+/// Surface tension between two phases (paper eqs. 25-28).
+enum class SurfaceTensionModel { CsfMorris2000 };
+struct SurfaceTensionConfig {
+  int phase_a = 0, phase_b = 1;  // colour 1 in phase_a, 0 in phase_b
+  Real coefficient = 0;          // σ [N/m]
+};
+
 struct SimulationConfig {
   std::string name = "case";
   int dim = 2;
@@ -55,6 +62,10 @@ struct SimulationConfig {
   Real sound_speed = 0;          // sound speed of the reference phase [m/s] (sets p0)
   Real background_pressure = 0;  // [Pa]
   Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
+  std::vector<SurfaceTensionConfig> surface_tension;  // per phase pair; empty: off
+  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::CsfMorris2000;
+  Real normal_threshold = 0.01;  // ε of the Morris (2000) criterion |n| > ε/h for a reliable normal [-]
+  bool has_surface_tension() const { return !surface_tension.empty() && surface_tension.front().coefficient > 0; }
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]

@@ -17,6 +17,7 @@
 //   struct Particle {...};  Particle particle(const FluidView<D, reads>&, i) const;
 //   PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>&) const;
 //   optional: Sums<D, sums> self(const Particle& a) const;             (the b = a term)
+//   (a term with a self part and no pair part is a per-particle term of its pass)
 //   optional: Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>&, w,
 //                                     const PairGeometry<D>&) const;
 // A term reads fields only through its views, which offer exactly the declared fields (a
@@ -122,6 +123,13 @@ concept HasWallPair = requires(const Term& t, const typename Term::Particle& a,
                                const WallView<D, typename WallReadsOf<Term>::type>& wv, const PairGeometry<D>& g) {
   t.wall_pair(a, wv, std::size_t{}, g);
 };
+
+template <class Term, int D>
+concept HasPair = requires(const Term& t, const typename Term::Particle& a, const PairGeometry<D>& g) { t.pair(a, a, g); };
+
+/// A term's sums as seen by fluid–fluid pairs: none if it is a per-particle term (self only).
+template <class Term, int D>
+struct PairSumsOf { using type = std::conditional_t<HasPair<Term, D>, typename Term::sums, SumList<>>; };
 
 /// A term's sums as seen by fluid–wall pairs: none if it has no wall pair.
 template <class Term, int D>
@@ -322,9 +330,12 @@ class PairPass {
   static void pair_terms(const std::tuple<Terms...>& t, const Pa& pa, const Pa& pb, const PairGeometry<D>& g, Total& to_a,
                          Total& to_b, std::index_sequence<K...>) {
     ([&] {
-      const auto r = std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g);
-      detail::fold_into<K, typename Terms::sums...>(to_a, r.to_a, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
-      detail::fold_into<K, typename Terms::sums...>(to_b, r.to_b, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
+      using T = std::tuple_element_t<K, std::tuple<Terms...>>;
+      if constexpr (detail::HasPair<T, D>) {
+        const auto r = std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g);
+        detail::fold_into<K, typename detail::PairSumsOf<Terms, D>::type...>(to_a, r.to_a, typename T::sums{});
+        detail::fold_into<K, typename detail::PairSumsOf<Terms, D>::type...>(to_b, r.to_b, typename T::sums{});
+      }
     }(), ...);
   }
   // A fluid–wall pair's contribution to a, folded over the terms that have wall pairs.

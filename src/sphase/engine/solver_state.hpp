@@ -9,20 +9,21 @@
 namespace sphase {
 
 /// Which limit set the current time step (reported in logs and progress).
-enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum };
+enum class StepLimit { Acoustic, Viscous, BodyForce, Maximum, Capillary };
 
 inline const char* step_limit_name(StepLimit l) {
   switch (l) {
     case StepLimit::Viscous: return "viscous";
     case StepLimit::BodyForce: return "body_force";
     case StepLimit::Maximum: return "maximum";
+    case StepLimit::Capillary: return "capillary";
     case StepLimit::Acoustic: break;
   }
   return "acoustic";
 }
 
 inline constexpr StepLimit kAllStepLimits[] = {StepLimit::Acoustic, StepLimit::Viscous, StepLimit::BodyForce,
-                                               StepLimit::Maximum};
+                                               StepLimit::Maximum, StepLimit::Capillary};
 
 template <int D>
 struct SolverState {

@@ -200,6 +200,12 @@ void check_run_length(const SimulationConfig& c, Table& time, std::optional<Tabl
     dt0 = c.force_factor * std::sqrt(h / g);
     limit = "body-force limit sqrt(h / g), set by body_force.gravity";
   }
+  if (c.has_surface_tension()) {
+    const SurfaceTensionConfig& st = c.surface_tension.front();
+    const double rho_min = std::min(c.phases[st.phase_a].density, c.phases[st.phase_b].density);
+    const double dc = 0.25 * std::sqrt(rho_min * h * h * h / (2 * pi * st.coefficient));
+    if (dc < dt0) { dt0 = dc; limit = "capillary limit sqrt(rho h^3 / (2 pi sigma)), set by interface.surface_tension[0].coefficient"; }
+  }
   if (c.dt_max > 0 && c.dt_max < dt0) {
     dt0 = c.dt_max;
     limit = "time.max_dt";
@@ -259,6 +265,34 @@ void check_memory(const SimulationConfig& c, const LatticeSize& lattice, Table& 
                                             num(walls) + " wall particles at about " + num(per_particle / 1000) +
                                             " kB each), but this process can allocate about " + num(lim.bytes / 1e9) +
                                             " GB (" + lim.source + "); use fewer particles");
+}
+
+/// [[interface.surface_tension]] entries (phases = ["a", "b"], coefficient = σ) and the model keys.
+void read_surface_tension(Table& itf, SimulationConfig& c, const std::vector<std::string>& names,
+                          const std::map<std::string, int>& phase_index) {
+  std::vector<Table> pairs = itf.array_of_tables("surface_tension");
+  const std::string model = itf.choice("surface_tension_model", {"csf_morris2000"}, std::string("csf_morris2000"));
+  c.surface_tension_model = SurfaceTensionModel::CsfMorris2000;
+  (void)model;
+  c.normal_threshold = itf.real("normal_threshold", 0.01, {0.0, 1.0, true, false});
+  for (Table t : pairs) {
+    if (c.phases.size() < 2) t.fail("phases", "surface tension acts between phases: the case defines only one phase");
+    const std::vector<std::string> ph = t.strings("phases", {}, names);
+    if (ph.size() != 2 || ph[0] == ph[1]) t.fail("phases", "give two different phase names, e.g. phases = [\"liquid\", \"gas\"]");
+    SurfaceTensionConfig st;
+    st.phase_a = phase_index.at(ph[0]);
+    st.phase_b = phase_index.at(ph[1]);
+    st.coefficient = t.real("coefficient", {}, Range::non_negative());
+    if (!c.surface_tension.empty())
+      t.fail("phases", "surface tension is supported for one phase pair; a second pair is given");
+    if (c.phases.size() > 2)
+      t.fail("phases", "surface tension is supported in cases of two phases; this case defines " +
+                           std::to_string(c.phases.size()));
+    if (st.coefficient > 0 && c.density != DensityMethod::Summation)
+      t.fail("coefficient", "surface tension needs particles.density = \"summation\" (the smoothed colour is taken in "
+                            "the number-density pass)");
+    c.surface_tension.push_back(st);
+  }
 }
 
 }  // namespace
@@ -365,6 +399,7 @@ SimulationConfig read_case(CaseDocument& doc) {
     c.interface_sharpness = itf->real("sharpness", 0.0, Range::non_negative());
     if (c.interface_sharpness > 0 && c.phases.size() < 2)
       itf->fail("sharpness", "the interface-sharpness force acts between phases: the case defines only one phase");
+    read_surface_tension(*itf, c, names, phase_index);
   }
 
   // Body force.

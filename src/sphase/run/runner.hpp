@@ -16,6 +16,7 @@
 #include <string>
 
 #include "sphase/diagnostics/global_summary.hpp"
+#include "sphase/diagnostics/interface_summary.hpp"
 #include "sphase/engine/solver.hpp"
 #include "sphase/io/atomic_file.hpp"
 #include "sphase/io/checkpoint.hpp"
@@ -198,6 +199,11 @@ class Runner {
     for (int d = 0; d < D; ++d) cols.push_back(std::string("momentum_") + axes[d]);
     cols.push_back("max_speed");
     for (const auto& ph : s_.config().phases) cols.push_back("max_density_deviation_" + ph.name);
+    if (s_.config().phases.size() > 1) {  // a case with interfaces: their measures
+      std::vector<std::string> names;
+      for (const auto& ph : s_.config().phases) names.push_back(ph.name);
+      for (auto& c : interface_columns<D>(names)) cols.push_back(c);
+    }
     const auto csv_file = opt_.output_dir / "diagnostics.csv";
     if (opt_.restart && std::filesystem::exists(csv_file)) {
       diag_.emplace(io::CsvLog::load(csv_file));
@@ -258,6 +264,11 @@ class Runner {
     for (int d = 0; d < D; ++d) row.push_back(sum.momentum[d]);
     row.push_back(sum.max_speed);
     for (Real dev : sum.max_density_deviation) row.push_back(dev);
+    if (s_.config().phases.size() > 1)
+      append_interface_row(summarise_interface(s_.fluid(), s_.fluid_cells(), s_.kernel(), s_.box(),
+                                               static_cast<int>(s_.config().phases.size()), s_.kernel().support(),
+                                               0.5 * s_.config().dx),
+                           row);
     diag_->row(row);
   }
 

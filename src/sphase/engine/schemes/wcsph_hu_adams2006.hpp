@@ -3,12 +3,15 @@
 // list of passes and its integrator:
 //   density   number density σ (eq. 14) → ρ, V, p (Tait per phase, eq. 31); keeps the pairs
 //             [continuity form: V = m/ρ, p; the rate pass (eq. 11) runs inside the step]
+//             [surface tension: and the smoothed colour (eq. 25); then the interface normal
+//             (eq. 26) and the curvature (eq. 27) over the kept pairs]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
 //   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
-//             over the kept pairs → a = F/m + g (− settling damping)
+//             [, CSF surface tension (eq. 28)] over the kept pairs → a = F/m + g (− settling damping)
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
-// order), adaptive step from the acoustic CFL, viscous and body-force limits. Run-time choices
-// (density form, pressure form, sharpness on/off) select a compiled pass once per evaluation;
+// order), adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
+// choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
+// compiled passes once per evaluation;
 // the loops never branch on them.
 #include <omp.h>
 
@@ -30,6 +33,7 @@
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/surface_tension/csf_morris2000.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
 namespace sphase {
@@ -55,6 +59,10 @@ class WcsphHuAdams2006 {
   using PressureWeighted = PressureDensityWeightedAdami2012::Term<D>;
   using Viscous = ViscousHuAdams2006::Term<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
+  using Colour = CsfMorris2000::ColourTerm<D>;
+  using Normal = CsfMorris2000::NormalTerm<D>;
+  using Curvature = CsfMorris2000::CurvatureTerm<D, Kernel>;
+  using SurfaceTension = CsfMorris2000::ForceTerm<D>;
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -62,6 +70,11 @@ class WcsphHuAdams2006 {
   using RatePass = PairPass<D, Pairs::List, Pairs::List, Continuity>;
   using WallPass = WallScatterPass<D, WallExtrapolation>;
   template <Pairs FluidSrc, class... Terms> using ForcePass = PairPass<D, FluidSrc, Pairs::Kept, Terms...>;
+  // Surface tension: the density pass also sums the colour; normals and curvature over the kept pairs.
+  using ColourDensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity, Colour>;
+  using NormalPass = PairPass<D, Pairs::Kept, Pairs::None, Normal>;
+  using CurvaturePass = PairPass<D, Pairs::Kept, Pairs::None, Curvature>;
+  using InterfaceFields = FieldList<fluid_field::colour, fluid_field::normal, fluid_field::unit_normal, fluid_field::curvature>;
 
   /// Fluid fields the scheme uses: its terms' declarations and the integrator's own (x, v, a,
   /// mass, id; drho with the continuity form).
@@ -70,6 +83,7 @@ class WcsphHuAdams2006 {
                             fluid_field::vol, fluid_field::p, fluid_field::phase, fluid_field::id>::mask;
     m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | force_reads(cfg).fluid;
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
+    if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
     return m;
   }
   static FieldMask wall_fields(const SimulationConfig&) { return WallSet<D>::all_fields; }
@@ -90,8 +104,13 @@ class WcsphHuAdams2006 {
       changed |= writes;
       changed_walls |= wall_writes;
     };
-    pass(continuity ? FieldMask{0} : NumberDensity::reads::mask, 0,
-         continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask, 0);
+    const bool tension = cfg.has_surface_tension();
+    pass(continuity ? FieldMask{0} : NumberDensity::reads::mask | (tension ? Colour::reads::mask : 0), 0,
+         continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask | (tension ? FieldList<colour>::mask : 0), 0);
+    if (tension) {
+      pass(Normal::reads::mask, 0, FieldList<normal, unit_normal>::mask, 0);
+      pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
+    }
     pass(WallExtrapolation::reads::mask, 0, 0, FieldList<wall_field::p, wall_field::v_ghost>::mask);
     const HaloFields force = force_reads(cfg);
     pass(force.fluid, force.walls, FieldList<a>::mask, 0);
@@ -114,6 +133,12 @@ class WcsphHuAdams2006 {
     for (int d = 0; d < D; ++d) gravity_.g[d] = cfg.gravity.empty() ? 0 : cfg.gravity[d];
     gravity_.ramp_time = cfg.gravity_ramp_time;
     w_self_ = kernel.value(0);
+    if (cfg.has_surface_tension()) {
+      const SurfaceTensionConfig& st = cfg.surface_tension.front();
+      sigma_ = st.coefficient;
+      colour_phase_ = st.phase_a;
+      tension_rho_min_ = std::min(cfg.phases[st.phase_a].density, cfg.phases[st.phase_b].density);
+    }
   }
 
   const std::vector<TaitEos>& eos() const { return eos_; }
@@ -139,10 +164,20 @@ class WcsphHuAdams2006 {
   /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
   /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
   /// its terms. One compiled pass per combination; the choice is made here, once per step.
+  /// Surface tension (summation only) adds its per-particle force last; its presence in the
+  /// list also selects the colour, normal and curvature passes (evaluate_with).
   template <class F>
   static void with_force_terms(const SimulationConfig& cfg, F&& f) {
     const bool sharp = cfg.interface_sharpness > 0;
+    const bool tension = cfg.has_surface_tension();
     auto with_sharpness = [&]<Pairs Src, class PressureT>() {
+      if constexpr (Src == Pairs::Kept) {
+        if (tension) {
+          if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness, SurfaceTension>();
+          else f.template operator()<Src, PressureT, Viscous, SurfaceTension>();
+          return;
+        }
+      }
       if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness>();
       else f.template operator()<Src, PressureT, Viscous>();
     };
@@ -220,7 +255,7 @@ class WcsphHuAdams2006 {
   /// The end-of-step scan without a kick (after construction or a restore).
   StepScan scan(System& s) { return kick_and_scan(s, 0); }
 
-  /// Next time step from the acoustic, viscous and body-force limits (and the case's maximum).
+  /// Next time step from the acoustic, viscous, body-force and capillary limits (and the case's maximum).
   Real time_step(System& s, const StepScan& scan) const {
     const Real h = s.kernel.h;
     Real dt = s.cfg.cfl * h / (c_max_ + std::sqrt(scan.vmax2));
@@ -232,6 +267,10 @@ class WcsphHuAdams2006 {
     if (scan.amax2 > 0) {
       const Real df = s.cfg.force_factor * std::sqrt(h / std::sqrt(scan.amax2));
       if (df < dt) { dt = df; s.limit = StepLimit::BodyForce; }
+    }
+    if (sigma_ > 0) {  // capillary waves: Δt ≤ 0.25 √(ρ_min h³ / (2π σ)) (Brackbill et al. 1992)
+      const Real dc = 0.25 * std::sqrt(tension_rho_min_ * h * h * h / (2 * pi * sigma_));
+      if (dc < dt) { dt = dc; s.limit = StepLimit::Capillary; }
     }
     if (s.cfg.dt_max > 0 && s.cfg.dt_max < dt) { dt = s.cfg.dt_max; s.limit = StepLimit::Maximum; }
     return dt;
@@ -256,7 +295,10 @@ class WcsphHuAdams2006 {
   // The three passes in one parallel region.
   template <Pairs ForceSrc, class PressureT, class... ForceTerms>
   void evaluate_with(System& s) {
-    DensityPass density;
+    constexpr bool tension = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
+    std::conditional_t<tension, ColourDensityPass, DensityPass> density;
+    NormalPass normal;
+    CurvaturePass curvature;
     StatePass state;
     WallPass wall;
     ForcePass<ForceSrc, PressureT, ForceTerms...> force;
@@ -266,6 +308,10 @@ class WcsphHuAdams2006 {
     const bool summation = s.cfg.density == DensityMethod::Summation;
     if (summation) density.prepare(ctx);
     else state.prepare(ctx);
+    if constexpr (tension) {
+      normal.prepare(ctx);
+      curvature.prepare(ctx);
+    }
     wall.prepare(nw, nph > 1 ? nph + 1 : 1);
     force.prepare(ctx);
     wall_phase_pressure_.resize(nw * nph);
@@ -274,7 +320,13 @@ class WcsphHuAdams2006 {
     const Real damping = s.time < s.cfg.damping_until ? s.cfg.damping_rate : 0;  // settling only
     const Real p_bg = s.cfg.background_pressure;
     const std::tuple<PressureT, ForceTerms...> force_terms = make_force_terms<PressureT, ForceTerms...>(s.cfg);
-    const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
+    const auto density_terms = [&] {
+      if constexpr (tension) return std::tuple<NumberDensity, Colour>{NumberDensity{w_self_}, Colour{colour_phase_, w_self_}};
+      else return std::tuple<NumberDensity>{NumberDensity{w_self_}};
+    }();
+    const std::tuple<Normal> normal_terms{Normal{}};
+    const std::tuple<Curvature> curvature_terms{Curvature{s.kernel, w_self_}};
+    const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const WallExtrapolation wall_term{nph > 1};
     FluidSet<D>& f = s.fluid;
     WallSet<D>& w = s.walls;
@@ -288,7 +340,20 @@ class WcsphHuAdams2006 {
           f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
           f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
           f.p[i] = eos[f.phase[i]].pressure(f.rho[i]);
+          if constexpr (tension)
+            f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
         });
+        if constexpr (tension) {
+          normal.run(ctx, normal_terms, [&](std::size_t i, const auto& sum) {
+            const VecD n = sum.template get<sum::colour_gradient>();
+            const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
+            f.normal[i] = ok ? n : VecD{};
+            f.unit_normal[i] = ok ? n / norm(n) : VecD{};
+          });
+          curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
+            f.curvature[i] = CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(), sum.template get<sum::reliable_weight>());
+          });
+        }
       } else {
         state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
           f.vol[i] = f.mass[i] / f.rho[i];
@@ -311,6 +376,7 @@ class WcsphHuAdams2006 {
       });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
+    if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();
   }
 
   template <class PressureT, class... Rest>
@@ -322,6 +388,7 @@ class WcsphHuAdams2006 {
     if constexpr (std::is_same_v<PressureT, PressureWeighted>) pressure.eos = eos_.data();
     auto make = [&]<class T>() -> T {
       if constexpr (std::is_same_v<T, Viscous>) return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
+      else if constexpr (std::is_same_v<T, SurfaceTension>) return SurfaceTension{sigma_};
       else return Sharpness{cfg.interface_sharpness};
     };
     return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
@@ -382,6 +449,8 @@ class WcsphHuAdams2006 {
   std::vector<Real> mu_;
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
+  Real sigma_ = 0, tension_rho_min_ = 0;  // surface tension of the phase pair [N/m], its smaller density
+  std::int32_t colour_phase_ = 0;         // the pair's first phase (colour 1)
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
 };
