@@ -351,7 +351,10 @@ class WcsphHuAdams2006 {
             f.unit_normal[i] = ok ? n / norm(n) : VecD{};
           });
           curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
-            f.curvature[i] = CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(), sum.template get<sum::reliable_weight>());
+            // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
+            f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
+                                                                                     sum.template get<sum::reliable_weight>())
+                                                         : Real(0);
           });
         }
       } else {

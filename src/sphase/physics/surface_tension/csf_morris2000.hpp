@@ -13,7 +13,8 @@
 //   curvature (eq. 27)        κ_a = −Σ_b N_b (n̂_b − n̂_a)·∇_a W_ab V_b / Σ_b N_b W_ab V_b [1/m],
 //                             N_b = 1 where b's normal is reliable: the normalisation over the
 //                             reliable neighbours keeps κ from being underestimated at the edge
-//                             of the transition zone (Morris 2000).
+//                             of the transition zone (Morris 2000); κ_a = 0 where a's own
+//                             normal is unreliable.
 //   force (eq. 28, δ_s = |n|) a_a = (σ/ρ_a) κ_a n_a, i.e. m_a a_a = σ κ_a n_a V_a [N].
 // n points from the second phase into the first, so that κ > 0 where the first phase is convex
 // (a drop of it) and the force points to the centre of curvature whichever phase is inside.

@@ -1,0 +1,187 @@
+// CSF surface tension (paper eqs. 25-28, Morris 2000) on hand-placed particles: the smoothed
+// colour and the interface normal of a flat interface against a brute-force evaluation with the
+// hand-written kernel, zero curvature and force there, the curvature and normal of a circle of
+// known radius, the force of eq. (28) assembled from the fields, and the capillary time step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sphase/engine/solver.hpp"
+#include "sphase/kernels/kernels.hpp"
+#include "wcsph_test_support.hpp"
+
+using namespace sphase;
+using namespace sphase::test_support;
+
+namespace {
+
+using Solver2 = WcsphSolver<2, WendlandC2<2>>;
+
+SimulationConfig periodic_with_tension(double dx, double sigma) {
+  SimulationConfig c = two_phase_open_box(dx);
+  for (auto& b : c.boundary) b = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.phases[1].density = 1000;  // equal densities: the geometry alone decides the fields
+  c.surface_tension = {SurfaceTensionConfig{0, 1, sigma}};
+  return c;
+}
+
+// n × n lattice of spacing dx, phase 0 (colour 1) where inside(x) holds, else phase 1.
+template <class Inside>
+cases::FluidLattice<2> lattice(double dx, int n, Inside inside) {
+  cases::FluidLattice<2> fl;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Vec<2> x{{(i + 0.5) * dx, (j + 0.5) * dx}};
+      fl.x.push_back(x);
+      fl.phase.push_back(inside(x) ? 0 : 1);
+    }
+  return fl;
+}
+
+Vec<2> min_image(Vec<2> r, double L) {
+  for (int d = 0; d < 2; ++d) r[d] -= L * std::round(r[d] / L);
+  return r;
+}
+
+}  // namespace
+
+TEST(CsfMorris2000, FlatInterfaceColourAndNormalByHand) {
+  // 40 rows: the two interfaces (y = 0.5 and its periodic image y = 0) are 20 rows apart, beyond
+  // the reach of each other's normals (5 rows on either side: the colour's smoothing and its
+  // gradient each reach one support, 3 rows).
+  const double dx = 0.025, h = 1.5 * dx, L = 1.0;
+  const int n = 40;
+  Solver2 s(periodic_with_tension(dx, 1.0), lattice(dx, n, [](const Vec<2>& x) { return x[1] < 0.5; }), {});
+  const auto& f = s.fluid();
+  const std::size_t N = f.size();
+  // Brute force with the kernel written out by hand: c̃_a = Σ_b c_b W_ab / Σ_b W_ab (self included),
+  // V_a = 1/Σ_b W_ab, n_a = Σ_b (c̃_b − c̃_a) ∇_a W_ab V_b.
+  std::vector<double> c(N), sw(N);
+  for (std::size_t a = 0; a < N; ++a) {
+    double num = 0, den = 0;
+    for (std::size_t b = 0; b < N; ++b) {
+      const double w = w2(norm(min_image(f.x[a] - f.x[b], L)), h);
+      den += w;
+      num += (f.phase[b] == 0 ? 1.0 : 0.0) * w;
+    }
+    c[a] = num / den;
+    sw[a] = den;
+  }
+  int interface_particles = 0;
+  for (std::size_t a = 0; a < N; ++a) {
+    Vec<2> na{};
+    for (std::size_t b = 0; b < N; ++b) {
+      const Vec<2> r = min_image(f.x[a] - f.x[b], L);
+      const double rr = norm(r);
+      if (rr == 0) continue;
+      na += (c[b] - c[a]) / sw[b] * (dw2(rr, h) / rr) * r;
+    }
+    EXPECT_NEAR(f.colour[a], c[a], 1e-12);
+    const bool reliable = norm(na) > 0.01 / h;
+    const Vec<2> expect = reliable ? na : Vec<2>{};
+    EXPECT_NEAR(f.normal[a][0], expect[0], 1e-9 * (1 + norm(na)));
+    EXPECT_NEAR(f.normal[a][1], expect[1], 1e-9 * (1 + norm(na)));
+    // Flat: the normal is vertical, pointing into the colour-1 phase (below y = 0.5, above the
+    // periodic image of the interface at y = 0), the curvature and the CSF force vanish.
+    EXPECT_NEAR(f.normal[a][0], 0, 1e-9);
+    EXPECT_NEAR(f.curvature[a], 0, 1e-9);
+    if (reliable) {
+      ++interface_particles;
+      const double y = f.x[a][1];
+      EXPECT_LT(f.normal[a][1] * (y < 0.25 || y > 0.75 ? -1 : 1), 0) << "at y = " << y;
+      EXPECT_NEAR(norm(f.unit_normal[a]), 1, 1e-12);
+    } else {
+      EXPECT_EQ(norm2(f.unit_normal[a]), 0);
+    }
+  }
+  // Two interfaces with reliable normals on whole rows of 40.
+  EXPECT_GT(interface_particles, 0);
+  EXPECT_EQ(interface_particles % n, 0);
+  // Symmetry across the interface at y = 0.5: rows 9 and 10 have c̃ and 1 − c̃.
+  for (std::size_t a = 0; a < N; ++a)
+    for (std::size_t b = 0; b < N; ++b)
+      if (std::abs(f.x[a][0] - f.x[b][0]) < 1e-12 && std::abs(f.x[a][1] - (0.5 - 0.5 * dx)) < 1e-12 &&
+          std::abs(f.x[b][1] - (0.5 + 0.5 * dx)) < 1e-12)
+        EXPECT_NEAR(f.colour[a] + f.colour[b], 1, 1e-12);
+}
+
+TEST(CsfMorris2000, CurvatureAndNormalOfACircle) {
+  // A disc of radius R on concentric rings of spacing dx (a lattice disc has a staircase edge,
+  // whose corners are not a circle's curvature): κ = 1/R and n̂ = −r̂ (into the disc) at the
+  // interface. Open box, rings out to R + 5 supports.
+  const double R = 0.25;
+  const Vec<2> centre{{0.5, 0.5}};
+  for (const double dx : {0.02, 0.01, 0.005}) {
+    SimulationConfig c = periodic_with_tension(dx, 1.0);
+    for (auto& b : c.boundary) b = {BoundaryKind::Open, BoundaryKind::Open};
+    cases::FluidLattice<2> fl;
+    for (int k = 0; (k + 0.5) * dx < R + 15 * dx; ++k) {
+      const double r = (k + 0.5) * dx;
+      const int m = std::max(1, static_cast<int>(std::lround(2 * pi * r / dx)));
+      for (int q = 0; q < m; ++q) {
+        const double phi = 2 * pi * (q + 0.5 * (k % 2)) / m;
+        fl.x.push_back(centre + r * Vec<2>{{std::cos(phi), std::sin(phi)}});
+        fl.phase.push_back(r < R ? 0 : 1);
+      }
+    }
+    Solver2 s(c, fl, {});
+    const auto& f = s.fluid();
+    double sum = 0, worst = 0, worst_angle = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Vec<2> r = f.x[i] - centre;
+      if (std::abs(norm(r) - R) > 0.51 * dx) continue;  // the two rings beside the interface
+      ASSERT_GT(norm(f.unit_normal[i]), 0);
+      worst_angle = std::max(worst_angle, 1 + dot(f.unit_normal[i], r / norm(r)));  // 1 − cos(angle to −r̂)
+      sum += f.curvature[i] * norm(r);
+      worst = std::max(worst, std::abs(f.curvature[i] * norm(r) - 1));
+      ++count;
+    }
+    ASSERT_GT(count, 0);
+    const double mean = sum / count;
+    std::printf("circle R/h = %.1f: %d particles, mean kappa r = %.5f, worst |kappa r - 1| = %.4f, worst 1 - cos = %.2e\n",
+                R / (1.5 * dx), count, mean, worst, worst_angle);
+    // Measured: mean 0.991-0.993, worst 1.6-2.7 %, 1 − cos below 6e-7 (R/h = 8 to 33, h = 1.5 dx).
+    EXPECT_NEAR(mean, 1, 0.015);
+    EXPECT_LT(worst, 0.04);
+    EXPECT_LT(worst_angle, 1e-5);
+  }
+}
+
+TEST(CsfMorris2000, ForceIsSigmaKappaNormalOverDensity) {
+  // The acceleration with surface tension minus the one without is σ κ_a n_a / ρ_a (eq. 28).
+  const double dx = 0.02, sigma = 2.5;
+  const Vec<2> centre{{0.5, 0.5}};
+  auto fl = lattice(dx, 50, [&](const Vec<2>& x) { return norm(x - centre) < 0.2; });
+  SimulationConfig c = periodic_with_tension(dx, sigma);
+  Solver2 with(c, fl, {});
+  c.surface_tension.clear();
+  Solver2 without(c, fl, {});
+  const auto& f = with.fluid();
+  int checked = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Vec<2> expect = sigma * f.curvature[i] / f.rho[i] * f.normal[i];
+    const Vec<2> got = f.a[i] - without.fluid().a[i];
+    EXPECT_NEAR(got[0], expect[0], 1e-9 * (1 + norm(expect)));
+    EXPECT_NEAR(got[1], expect[1], 1e-9 * (1 + norm(expect)));
+    if (norm(expect) > 0) {
+      ++checked;
+      EXPECT_LT(dot(expect, f.x[i] - centre), 0);  // towards the centre of curvature
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(CsfMorris2000, CapillaryTimeStepLimit) {
+  const double dx = 0.02, sigma = 1e4;
+  SimulationConfig c = periodic_with_tension(dx, sigma);
+  c.phases[0].density = 2.0;
+  c.phases[1].density = 1.0;
+  c.sound_speed = 1;
+  Solver2 s(c, lattice(dx, 50, [](const Vec<2>& x) { return x[0] < 0.5; }), {});
+  const double h = 1.5 * dx;
+  EXPECT_EQ(s.step_limit(), StepLimit::Capillary);
+  EXPECT_STREQ(step_limit_name(s.step_limit()), "capillary");
+  EXPECT_NEAR(s.dt(), 0.25 * std::sqrt(1.0 * h * h * h / (2 * pi * sigma)), 1e-15);
+}
