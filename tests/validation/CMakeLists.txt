@@ -16,6 +16,9 @@ sphase_add_validation(rayleigh_taylor 1200 validation)
 sphase_add_validation(rayleigh_taylor_growth 600 validation)
 sphase_add_validation(smoke_3d 300 validation)
 sphase_add_validation(hydrostatic_gas_liquid 600 validation)
+# Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
+sphase_add_validation(square_droplet 300 validation)
+sphase_add_validation(square_droplet_ratio1000 600 validation)
 
 # Every built-in case runs a few steps.
 file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)

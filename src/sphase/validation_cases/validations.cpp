@@ -14,6 +14,7 @@
 #include "sphase/io/atomic_file.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/validation_cases/check.hpp"
+#include "sphase/validation_cases/surface_tension.hpp"
 
 namespace sphase::validation {
 
@@ -438,6 +439,10 @@ const std::vector<Validation>& registry() {
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor<D, K>(c, lc); })},
       {"rayleigh_taylor_growth", "Rayleigh-Taylor small-amplitude growth rate against linear theory (within 10 %)",
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor_growth<D, K>(c, lc); })},
+      {"square_droplet", "square-to-circle droplet (CSF surface tension), density ratio 1: pressure jump within 1 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet", c.output, c.sets, 0.01); }},
+      {"square_droplet_ratio1000", "square-to-circle droplet at density ratio 1000 (settled by damping to t = 6): pressure jump within 2 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet_ratio1000", c.output, c.sets, 0.02); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };

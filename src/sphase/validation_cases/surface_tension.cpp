@@ -1,0 +1,84 @@
+#include "sphase/validation_cases/surface_tension.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "sphase/diagnostics/interface_summary.hpp"
+#include "sphase/engine/dispatch.hpp"
+#include "sphase/io/atomic_file.hpp"
+#include "sphase/io/case_config.hpp"
+#include "sphase/run/runner.hpp"
+
+namespace sphase::validation {
+
+namespace fs = std::filesystem;
+
+std::vector<Check> square_droplet(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets,
+                                  double dp_tolerance) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.has_surface_tension() && cfg.phases.size() == 2 && cfg.regions.size() == 2 &&
+                     cfg.regions[1].shape == RegionConfig::Shape::Box,
+                 "the square-droplet validation expects a 2-D case with surface tension, an ambient region and a square box");
+  const RegionConfig& sq = cfg.regions[1];
+  const int drop = sq.phase;
+  const double a = sq.max[0] - sq.min[0];
+  const double sigma = cfg.surface_tension.front().coefficient;
+  const double R = a / std::sqrt(pi);
+  const double dp_ref = sigma / R;
+  return dispatch(cfg, [&]<int D, class K>() -> std::vector<Check> {
+    if constexpr (D != 2) {
+      throw Error("the square-droplet validation is 2-D");
+    } else {
+      WcsphSolver<2, K> s(cfg, cases::fill_fluid<2>(cfg), cases::fill_walls<2>(cfg));
+      struct Row { double t, dp, circularity, max_speed, kinetic_energy, area; };
+      std::vector<Row> rows;
+      auto measure = [&](const WcsphSolver<2, K>& sv) {
+        const auto m = summarise_interface(sv.fluid(), sv.fluid_cells(), sv.kernel(), sv.box(), 2, sv.kernel().support(),
+                                           0.5 * cfg.dx);
+        const auto g = summarise(sv.fluid(), sv.eos());
+        rows.push_back({sv.time(), m.pressure_jump, m.circularity, g.max_speed, g.kinetic_energy,
+                        m.phases[static_cast<std::size_t>(drop)].volume});
+      };
+      RunOptions opt{output, false, true, lc.resolved_toml};
+      Runner<2, K> runner(s, opt);
+      const RunResult rr = runner.run(measure);
+      // The jump at steady state: the mean over the outputs of the last quarter of the run.
+      double dp = 0, n = 0;
+      for (const Row& r : rows)
+        if (r.t >= 0.75 * cfg.t_end - 1e-9) { dp += r.dp; n += 1; }
+      dp /= n;
+      double u_t1 = -1;
+      for (const Row& r : rows)
+        if (std::abs(r.t - 1) < 1e-9) u_t1 = r.max_speed;
+      io::write_file_atomic(output / "droplet_series.csv", [&](std::ostream& os) {
+        os << "time,pressure_jump,pressure_jump_reference,circularity,max_speed,kinetic_energy,drop_area\n";
+        char buf[256];
+        for (const Row& r : rows) {
+          std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.t, r.dp, dp_ref, r.circularity,
+                        r.max_speed, r.kinetic_energy, r.area);
+          os << buf;
+        }
+      });
+      io::write_file_atomic(output / "droplet_particles.csv", [&](std::ostream& os) {
+        os << "x,y,pressure,phase,speed\n";
+        const auto& f = s.fluid();
+        char buf[160];
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.10g,%d,%.6g\n", f.x[i][0], f.x[i][1], f.p[i], f.phase[i], norm(f.v[i]));
+          os << buf;
+        }
+      });
+      const Row& last = rows.back();
+      std::printf("%s: %zu particles (dx = %.5g), sigma/R = %.6g (R = a/sqrt(pi) = %.6g); final dp = %.6g, circularity %.5f, "
+                  "max |u| = %.4g at t = %.4g, %.4g at t = 1, kinetic energy %.4g; %.3g fluid particle-steps/s\n",
+                  case_name.c_str(), s.fluid().size(), cfg.dx, dp_ref, R, last.dp, last.circularity, last.max_speed, last.t,
+                  u_t1, last.kinetic_energy, rr.particle_steps_per_second);
+      return {{"pressure_jump_last_quarter_mean", dp, dp_ref, dp_tolerance, true},
+              {"circularity_final", last.circularity, 1.0, 0.01, true}};
+    }
+  });
+}
+
+}  // namespace sphase::validation
