@@ -31,6 +31,17 @@ void BM_RayleighTaylor_60x120(benchmark::State& s) { step_case(s, "rayleigh_tayl
 void BM_RayleighTaylor_120x240(benchmark::State& s) { step_case(s, "rayleigh_taylor", {"particles.resolution=120"}); }
 void BM_DamBreak3D(benchmark::State& s) { step_case(s, "dam_break_3d", {}); }
 
+// The square droplet (6400 particles, 80 x 80) with CSF surface tension, with the capillary
+// stress, and without surface tension (the same passes as any case without it).
+void BM_SquareDroplet_Csf(benchmark::State& s) { step_case(s, "square_droplet", {}); }
+void BM_SquareDroplet_CapillaryStress(benchmark::State& s) {
+  step_case(s, "square_droplet", {"interface.surface_tension_model=capillary_stress_hu_adams2006"});
+}
+void BM_SquareDroplet_NoTension(benchmark::State& s) { step_case(s, "square_droplet", {"interface.surface_tension[0].coefficient=0"}); }
+
+BENCHMARK(BM_SquareDroplet_Csf)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SquareDroplet_CapillaryStress)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SquareDroplet_NoTension)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RayleighTaylor_60x120)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RayleighTaylor_120x240)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DamBreak3D)->Unit(benchmark::kMillisecond)->MinTime(5.0);

@@ -185,3 +185,52 @@ TEST(CsfMorris2000, CapillaryTimeStepLimit) {
   EXPECT_STREQ(step_limit_name(s.step_limit()), "capillary");
   EXPECT_NEAR(s.dt(), 0.25 * std::sqrt(1.0 * h * h * h / (2 * pi * sigma)), 1e-15);
 }
+
+TEST(CapillaryStressHuAdams2006, ForceByHandAndMomentum) {
+  // The force with the stress model minus the one without it is Σ_b (S_a V_a² + S_b V_b²)·∇_a W_ab / m_a,
+  // S = σ |n| (I/2 − n̂ n̂), summed here over all pairs with the kernel written out by hand; the
+  // pair forces are equal and opposite, so Σ m a = 0.
+  const double dx = 0.02, h = 1.5 * dx, L = 1.0, sigma = 2.5;
+  const Vec<2> centre{{0.5, 0.5}};
+  auto fl = lattice(dx, 50, [&](const Vec<2>& x) { return norm(x - centre) < 0.2; });
+  SimulationConfig c = periodic_with_tension(dx, sigma);
+  c.surface_tension_model = SurfaceTensionModel::CapillaryStressHuAdams2006;
+  Solver2 with(c, fl, {});
+  c.surface_tension.clear();
+  Solver2 without(c, fl, {});
+  const auto& f = with.fluid();
+  const std::size_t N = f.size();
+  auto stress_dot = [&](std::size_t i, const Vec<2>& g) {
+    const double an = norm(f.normal[i]);
+    const Vec<2> u = an > 0 ? f.normal[i] / an : Vec<2>{};
+    return sigma * an * (0.5 * g - dot(u, g) * u);
+  };
+  Vec<2> total{};
+  double scale = 0, largest = 0;
+  std::vector<Vec<2>> expected, measured;
+  for (std::size_t a = 0; a < N; ++a) {
+    Vec<2> fa{};
+    for (std::size_t b = 0; b < N; ++b) {
+      const Vec<2> r = min_image(f.x[a] - f.x[b], L);
+      const double rr = norm(r);
+      if (rr == 0 || rr >= 2 * h) continue;
+      const Vec<2> g = (dw2(rr, h) / rr) * r;
+      fa += f.vol[a] * f.vol[a] * stress_dot(a, g) + f.vol[b] * f.vol[b] * stress_dot(b, g);
+    }
+    const Vec<2> got = f.mass[a] * (f.a[a] - without.fluid().a[a]);
+    expected.push_back(fa);
+    measured.push_back(got);
+    largest = std::max(largest, norm(fa));
+    total += got;
+    scale += norm(got);
+  }
+  ASSERT_GT(scale, 0);
+  // The difference of two runs carries the rounding of the other forces: 1e-9 of the largest.
+  for (std::size_t a = 0; a < N; ++a) {
+    EXPECT_NEAR(measured[a][0], expected[a][0], 1e-9 * largest);
+    EXPECT_NEAR(measured[a][1], expected[a][1], 1e-9 * largest);
+  }
+  EXPECT_LT(norm(total), 1e-12 * scale);
+  // The curvature is not computed by this model.
+  for (std::size_t a = 0; a < N; ++a) EXPECT_EQ(f.curvature[a], 0);
+}

@@ -38,7 +38,7 @@ struct RegionConfig {
 };
 
 /// Surface tension between two phases (paper eqs. 25-28).
-enum class SurfaceTensionModel { CsfMorris2000 };
+enum class SurfaceTensionModel { CsfMorris2000, CapillaryStressHuAdams2006 };
 struct SurfaceTensionConfig {
   int phase_a = 0, phase_b = 1;  // colour 1 in phase_a, 0 in phase_b
   Real coefficient = 0;          // σ [N/m]

@@ -271,9 +271,10 @@ void check_memory(const SimulationConfig& c, const LatticeSize& lattice, Table& 
 void read_surface_tension(Table& itf, SimulationConfig& c, const std::vector<std::string>& names,
                           const std::map<std::string, int>& phase_index) {
   std::vector<Table> pairs = itf.array_of_tables("surface_tension");
-  const std::string model = itf.choice("surface_tension_model", {"csf_morris2000"}, std::string("csf_morris2000"));
-  c.surface_tension_model = SurfaceTensionModel::CsfMorris2000;
-  (void)model;
+  const std::string model =
+      itf.choice("surface_tension_model", {"csf_morris2000", "capillary_stress_hu_adams2006"}, std::string("csf_morris2000"));
+  c.surface_tension_model =
+      model == "csf_morris2000" ? SurfaceTensionModel::CsfMorris2000 : SurfaceTensionModel::CapillaryStressHuAdams2006;
   c.normal_threshold = itf.real("normal_threshold", 0.01, {0.0, 1.0, true, false});
   for (Table t : pairs) {
     if (c.phases.size() < 2) t.fail("phases", "surface tension acts between phases: the case defines only one phase");

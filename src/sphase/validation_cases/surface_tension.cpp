@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "sphase/diagnostics/interface_summary.hpp"
@@ -70,6 +71,10 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
           os << buf;
         }
       });
+      const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "square_droplet.py";
+      const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\"";
+      if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+      else std::printf("sphase: plot written to %s\n", (output / "square_droplet.png").string().c_str());
       const Row& last = rows.back();
       std::printf("%s: %zu particles (dx = %.5g), sigma/R = %.6g (R = a/sqrt(pi) = %.6g); final dp = %.6g, circularity %.5f, "
                   "max |u| = %.4g at t = %.4g, %.4g at t = 1, kinetic energy %.4g; %.3g fluid particle-steps/s\n",

@@ -7,7 +7,8 @@
 //             (eq. 26) and the curvature (eq. 27) over the kept pairs]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
 //   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
-//             [, CSF surface tension (eq. 28)] over the kept pairs → a = F/m + g (− settling damping)
+//             [, surface tension: CSF (eq. 28) or the capillary stress of Hu & Adams 2006]
+//             over the kept pairs → a = F/m + g (− settling damping)
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
 // order), adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
 // choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
@@ -33,6 +34,7 @@
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
 #include "sphase/physics/surface_tension/csf_morris2000.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
@@ -63,6 +65,7 @@ class WcsphHuAdams2006 {
   using Normal = CsfMorris2000::NormalTerm<D>;
   using Curvature = CsfMorris2000::CurvatureTerm<D, Kernel>;
   using SurfaceTension = CsfMorris2000::ForceTerm<D>;
+  using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -109,7 +112,8 @@ class WcsphHuAdams2006 {
          continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask | (tension ? FieldList<colour>::mask : 0), 0);
     if (tension) {
       pass(Normal::reads::mask, 0, FieldList<normal, unit_normal>::mask, 0);
-      pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
+      if (cfg.surface_tension_model == SurfaceTensionModel::CsfMorris2000)
+        pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
     }
     pass(WallExtrapolation::reads::mask, 0, 0, FieldList<wall_field::p, wall_field::v_ghost>::mask);
     const HaloFields force = force_reads(cfg);
@@ -164,22 +168,27 @@ class WcsphHuAdams2006 {
   /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
   /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
   /// its terms. One compiled pass per combination; the choice is made here, once per step.
-  /// Surface tension (summation only) adds its per-particle force last; its presence in the
-  /// list also selects the colour, normal and curvature passes (evaluate_with).
+  /// Surface tension (summation only) adds its term last (the CSF force or the capillary
+  /// stress); its presence in the list also selects the colour, normal [and curvature] passes
+  /// (evaluate_with).
   template <class F>
   static void with_force_terms(const SimulationConfig& cfg, F&& f) {
     const bool sharp = cfg.interface_sharpness > 0;
     const bool tension = cfg.has_surface_tension();
-    auto with_sharpness = [&]<Pairs Src, class PressureT>() {
+    const bool stress = cfg.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006;
+    auto with_tension = [&]<Pairs Src, class PressureT, class... Sharp>() {
       if constexpr (Src == Pairs::Kept) {
         if (tension) {
-          if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness, SurfaceTension>();
-          else f.template operator()<Src, PressureT, Viscous, SurfaceTension>();
+          if (stress) f.template operator()<Src, PressureT, Viscous, Sharp..., CapillaryStress>();
+          else f.template operator()<Src, PressureT, Viscous, Sharp..., SurfaceTension>();
           return;
         }
       }
-      if (sharp) f.template operator()<Src, PressureT, Viscous, Sharpness>();
-      else f.template operator()<Src, PressureT, Viscous>();
+      f.template operator()<Src, PressureT, Viscous, Sharp...>();
+    };
+    auto with_sharpness = [&]<Pairs Src, class PressureT>() {
+      if (sharp) with_tension.template operator()<Src, PressureT, Sharpness>();
+      else with_tension.template operator()<Src, PressureT>();
     };
     auto with_pressure = [&]<Pairs Src>() {
       if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
@@ -295,7 +304,8 @@ class WcsphHuAdams2006 {
   // The three passes in one parallel region.
   template <Pairs ForceSrc, class PressureT, class... ForceTerms>
   void evaluate_with(System& s) {
-    constexpr bool tension = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
+    constexpr bool csf = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
+    constexpr bool tension = csf || (std::is_same_v<ForceTerms, CapillaryStress> || ...);
     std::conditional_t<tension, ColourDensityPass, DensityPass> density;
     NormalPass normal;
     CurvaturePass curvature;
@@ -308,10 +318,8 @@ class WcsphHuAdams2006 {
     const bool summation = s.cfg.density == DensityMethod::Summation;
     if (summation) density.prepare(ctx);
     else state.prepare(ctx);
-    if constexpr (tension) {
-      normal.prepare(ctx);
-      curvature.prepare(ctx);
-    }
+    if constexpr (tension) normal.prepare(ctx);
+    if constexpr (csf) curvature.prepare(ctx);
     wall.prepare(nw, nph > 1 ? nph + 1 : 1);
     force.prepare(ctx);
     wall_phase_pressure_.resize(nw * nph);
@@ -350,7 +358,7 @@ class WcsphHuAdams2006 {
             f.normal[i] = ok ? n : VecD{};
             f.unit_normal[i] = ok ? n / norm(n) : VecD{};
           });
-          curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
+          if constexpr (csf) curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
             // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
             f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
                                                                                      sum.template get<sum::reliable_weight>())
@@ -379,7 +387,7 @@ class WcsphHuAdams2006 {
       });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
-    if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();
+    if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();  // 0 for a pass not run
   }
 
   template <class PressureT, class... Rest>
@@ -392,6 +400,7 @@ class WcsphHuAdams2006 {
     auto make = [&]<class T>() -> T {
       if constexpr (std::is_same_v<T, Viscous>) return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
       else if constexpr (std::is_same_v<T, SurfaceTension>) return SurfaceTension{sigma_};
+      else if constexpr (std::is_same_v<T, CapillaryStress>) return CapillaryStress{sigma_};
       else return Sharpness{cfg.interface_sharpness};
     };
     return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
