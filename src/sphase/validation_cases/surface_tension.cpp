@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string>
 
 #include "sphase/diagnostics/interface_summary.hpp"
 #include "sphase/engine/dispatch.hpp"
@@ -84,6 +85,84 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
               {"circularity_final", last.circularity, 1.0, 0.01, true}};
     }
   });
+}
+
+namespace {
+
+// Columns of a CSV file with a header line, by name.
+std::vector<std::vector<double>> read_columns(const fs::path& file, const std::vector<std::string>& names) {
+  std::ifstream in(file);
+  SPHASE_REQUIRE(in, "cannot read " << file.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = line.find(',', a);
+    if (b == std::string::npos) b = line.size();
+    header.push_back(line.substr(a, b - a));
+  }
+  std::vector<std::size_t> idx;
+  for (const auto& n : names) {
+    std::size_t k = 0;
+    while (k < header.size() && header[k] != n) ++k;
+    SPHASE_REQUIRE(k < header.size(), "no column '" << n << "' in " << file.string());
+    idx.push_back(k);
+  }
+  std::vector<std::vector<double>> cols(names.size());
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+      b = line.find(',', a);
+      if (b == std::string::npos) b = line.size();
+      v.push_back(std::atof(line.substr(a, b - a).c_str()));
+    }
+    for (std::size_t c = 0; c < idx.size(); ++c) cols[c].push_back(idx[c] < v.size() ? v[idx[c]] : NAN);
+  }
+  return cols;
+}
+
+struct Extremum { double value, time; };
+Extremum extremum(const std::vector<double>& t, const std::vector<double>& v, bool minimum, double from) {
+  Extremum e{minimum ? 1e300 : -1e300, 0};
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from && (minimum ? v[k] < e.value : v[k] > e.value)) e = {v[k], t[k]};
+  return e;
+}
+
+}  // namespace
+
+std::vector<Check> hysing_case1(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.phases.size() == 2, "the Hysing validation expects a 2-D case of two phases");
+  const std::string gas = cfg.phases[static_cast<std::size_t>(cfg.regions.back().phase)].name;  // the bubble
+  const RunResult rr = dispatch(cfg, [&]<int D, class K>() -> RunResult {
+    WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    RunOptions opt{output, false, true, lc.resolved_toml};
+    Runner<D, K> runner(s, opt);
+    return runner.run();
+  });
+  const auto ours = read_columns(output / "diagnostics.csv", {"time", "circularity", "centroid_y_" + gas, "velocity_y_" + gas});
+  const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "hysing2009_case1_moonmd_l4.txt";
+  std::ifstream in(ref_file);
+  SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
+  std::vector<double> rt, rc, ry, rv;
+  for (double t, z, c, y, v; in >> t >> z >> c >> y >> v;) { rt.push_back(t); rc.push_back(c); ry.push_back(y); rv.push_back(v); }
+  const double dt0 = 0.05;  // the circularity of the first instants is that of the lattice disc
+  const Extremum c_min = extremum(ours[0], ours[1], true, dt0), c_ref = extremum(rt, rc, true, dt0);
+  const Extremum v_max = extremum(ours[0], ours[3], false, 0), v_ref = extremum(rt, rv, false, 0);
+  const double y_end = ours[2].back(), y_ref = ry.back();
+  std::printf("%s: %zu fluid particles (dx = %.5g), %.3g fluid particle-steps/s; bubble phase '%s'\n", case_name.c_str(),
+              rr.fluid_particles, cfg.dx, rr.particle_steps_per_second, gas.c_str());
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "hysing_case1.py";
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\" " + gas;
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else std::printf("sphase: plot written to %s\n", (output / "hysing_case1.png").string().c_str());
+  return {{"min_circularity", c_min.value, c_ref.value, 0.02, true},
+          {"time_of_min_circularity", c_min.time, c_ref.time, 0.05, true},
+          {"max_rise_velocity", v_max.value, v_ref.value, 0.02, true},
+          {"time_of_max_rise_velocity", v_max.time, v_ref.time, 0.05, true},
+          {"centroid_y_at_end", y_end, y_ref, 0.02, true}};
 }
 
 }  // namespace sphase::validation

@@ -1,5 +1,6 @@
 #pragma once
-// Surface-tension validations (validations.cpp lists them): the square-to-circle droplet.
+// Surface-tension validations (validations.cpp lists them): the square-to-circle droplet and the
+// rising bubble of Hysing et al. (2009).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,5 +14,12 @@ namespace sphase::validation {
 /// currents (reported, and written to droplet_series.csv).
 std::vector<Check> square_droplet(const std::string& case_name, const std::filesystem::path& output,
                                   const std::vector<std::string>& sets, double dp_tolerance);
+
+/// Hysing et al. (2009) test case 1 (case `case_name`): minimum circularity, maximum rise velocity
+/// (each with its time) and the centroid height at t = 3 of the bubble against the MooNMD
+/// reference (validation/reference/hysing2009_case1_moonmd_l4.txt), read from the run's
+/// diagnostics.csv; the targets of REFERENCES: values within 2 %, times within 5 %.
+std::vector<Check> hysing_case1(const std::string& case_name, const std::filesystem::path& output,
+                                const std::vector<std::string>& sets);
 
 }  // namespace sphase::validation

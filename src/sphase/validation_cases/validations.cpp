@@ -443,6 +443,10 @@ const std::vector<Validation>& registry() {
        [](Context& c) { return square_droplet("square_droplet", c.output, c.sets, 0.01); }},
       {"square_droplet_ratio1000", "square-to-circle droplet at density ratio 1000 (settled by damping to t = 6): pressure jump within 2 % of sigma/R",
        [](Context& c) { return square_droplet("square_droplet_ratio1000", c.output, c.sets, 0.02); }},
+      {"square_droplet_capillary_stress", "square-to-circle droplet with the capillary stress of Hu & Adams (2006): pressure jump within 1 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet_capillary_stress", c.output, c.sets, 0.01); }},
+      {"hysing_case1", "rising bubble of Hysing et al. (2009), test case 1: circularity, rise velocity, centroid vs MooNMD (2 %, times 5 %)",
+       [](Context& c) { return hysing_case1("hysing_case1", c.output, c.sets); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };
