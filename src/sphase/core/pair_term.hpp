@@ -14,7 +14,7 @@ template <int D>
 struct PairGeometry {
   Vec<D> r;   // r_ab = r_a − r_b (minimum image) [m]
   Real r2;    // |r_ab|² [m²]
-  Real w;     // W_ab [1/m^D] (not available over kept fluid–fluid pairs: 0 there)
+  Real w;     // W_ab [1/m^D] (over kept fluid–fluid pairs only for terms that need it, else 0)
   Real f;     // (dW/dr)/r [1/m^(D+2)]: ∇_a W_ab = r_ab f; 0 beyond the support and at r = 0
   Vec<D> grad() const { return r * f; }
 };

@@ -18,6 +18,8 @@
 //   PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>&) const;
 //   optional: Sums<D, sums> self(const Particle& a) const;             (the b = a term)
 //   (a term with a self part and no pair part is a per-particle term of its pass)
+//   optional: static constexpr bool needs_fluid_w = true;  a ListKeep pass with such a term also
+//             keeps W of the fluid pairs, and a Kept pass with one hands it on (g.w; else 0)
 //   optional: Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>&, w,
 //                                     const PairGeometry<D>&) const;
 // A term reads fields only through its views, which offer exactly the declared fields (a
@@ -51,10 +53,11 @@ enum class Pairs {
 };
 
 /// Pairs within the support found by a ListKeep pass, compacted to the front of each
-/// particle's list slots: neighbour, (dW/dr)/r (and W for fluid–wall pairs), count per particle.
+/// particle's list slots: neighbour, (dW/dr)/r (and W for fluid–wall pairs; for fluid pairs when
+/// a term of the pass needs it), count per particle.
 struct KeptPairs {
   std::vector<std::uint32_t> fluid_j, fluid_n, wall_j, wall_n;
-  std::vector<Real> fluid_f, wall_w, wall_f;
+  std::vector<Real> fluid_f, fluid_w, wall_w, wall_f;
 };
 
 /// Per-thread accumulators of the passes: one buffer per thread, reused by every pass of a
@@ -124,6 +127,9 @@ concept HasWallPair = requires(const Term& t, const typename Term::Particle& a,
   t.wall_pair(a, wv, std::size_t{}, g);
 };
 
+template <class Term, class = void> struct NeedsFluidW : std::false_type {};
+template <class Term> struct NeedsFluidW<Term, std::void_t<decltype(Term::needs_fluid_w)>> : std::bool_constant<Term::needs_fluid_w> {};
+
 template <class Term, int D>
 concept HasPair = requires(const Term& t, const typename Term::Particle& a, const PairGeometry<D>& g) { t.pair(a, a, g); };
 
@@ -175,6 +181,8 @@ class PairPass {
   static constexpr bool wall_terms = (detail::HasWallPair<Terms, D> || ...);
   // Contributions go to neighbours (and need a barrier before finishing) only over fluid pairs.
   static constexpr bool scatters = fluid_pairs;
+  // W of the fluid pairs is kept (ListKeep) or read back (Kept) for the terms that need it.
+  static constexpr bool fluid_w = (detail::NeedsFluidW<Terms>::value || ...);
 
   /// Sizes the kept-pair arrays; call outside the parallel region.
   template <class Kernel>
@@ -183,6 +191,7 @@ class PairPass {
       c.kept->fluid_f.resize(c.fluid_nbrs->entry_count());
       c.kept->fluid_j.resize(c.fluid_nbrs->entry_count());
       c.kept->fluid_n.resize(c.fluid->size());
+      if constexpr (fluid_w) c.kept->fluid_w.resize(c.fluid_nbrs->entry_count());
     }
     if constexpr (WallSrc == Pairs::ListKeep) {
       c.kept->wall_f.resize(c.wall_nbrs->entry_count());
@@ -228,7 +237,7 @@ class PairPass {
           for (std::size_t k = b0; k < e0; ++k) {
             const std::uint32_t j = kept.fluid_j[k];
             const Vec<D> r = box.min_image(xi - x[j]);
-            pair(j, PairGeometry<D>{r, norm2(r), 0, kept.fluid_f[k]});
+            pair(j, PairGeometry<D>{r, norm2(r), fluid_w ? kept.fluid_w[k] : Real(0), kept.fluid_f[k]});
           }
           np += 2 * kept.fluid_n[i];
         } else {
@@ -244,6 +253,7 @@ class PairPass {
             if constexpr (FluidSrc == Pairs::ListKeep) {
               kept.fluid_j[kc] = j;
               kept.fluid_f[kc] = f;
+              if constexpr (fluid_w) kept.fluid_w[kc] = w;
               kc += r2 < r2max;
             } else {
               np += 2 * (r2 < r2max);

@@ -63,7 +63,7 @@ class WcsphHuAdams2006 {
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
   using Colour = CsfMorris2000::ColourTerm<D>;
   using Normal = CsfMorris2000::NormalTerm<D>;
-  using Curvature = CsfMorris2000::CurvatureTerm<D, Kernel>;
+  using Curvature = CsfMorris2000::CurvatureTerm<D>;
   using SurfaceTension = CsfMorris2000::ForceTerm<D>;
   using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
 
@@ -333,7 +333,7 @@ class WcsphHuAdams2006 {
       else return std::tuple<NumberDensity>{NumberDensity{w_self_}};
     }();
     const std::tuple<Normal> normal_terms{Normal{}};
-    const std::tuple<Curvature> curvature_terms{Curvature{s.kernel, w_self_}};
+    const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
     const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const WallExtrapolation wall_term{nph > 1};
     FluidSet<D>& f = s.fluid;

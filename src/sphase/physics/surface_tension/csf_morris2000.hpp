@@ -48,6 +48,7 @@ struct CsfMorris2000 {
   struct ColourTerm {
     using reads = FieldList<fluid_field::phase>;
     using sums = SumList<sum::colour_weight, sum::fluid_weight>;
+    static constexpr bool needs_fluid_w = true;  // the pass keeps W for the curvature pass
     std::int32_t colour_phase;  // the pair's first phase: c = 1
     Real w_self;                // W(0) [1/m^D]
 
@@ -78,13 +79,13 @@ struct CsfMorris2000 {
     }
   };
 
-  /// Curvature pass (eq. 27 with the Morris normalisation) over the kept fluid pairs, which
-  /// carry (dW/dr)/r but not W: W is evaluated here from the distance.
-  template <int D, class Kernel>
+  /// Curvature pass (eq. 27 with the Morris normalisation) over the kept fluid pairs, with the
+  /// W the density pass kept.
+  template <int D>
   struct CurvatureTerm {
     using reads = FieldList<fluid_field::unit_normal, fluid_field::vol>;
     using sums = SumList<sum::normal_divergence, sum::reliable_weight>;
-    Kernel kernel;
+    static constexpr bool needs_fluid_w = true;
     Real w_self;  // W(0) [1/m^D]
 
     struct Particle { Vec<D> n; Real nv; };  // n̂ and N V (V where reliable, else 0)
@@ -95,9 +96,8 @@ struct CsfMorris2000 {
     SPHASE_INLINE Sums<D, sums> self(const Particle& a) const { return Sums<D, sums>(Real(0), a.nv * w_self); }
     // b's sum: N_a (n̂_a − n̂_b)·∇_b W_ba V_a = N_a (n̂_b − n̂_a)·∇_a W_ab V_a.
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
-      const Real w = kernel.value(std::sqrt(g.r2));
       const Real div = dot(Vec<D>(b.n - a.n), g.grad());
-      return {Sums<D, sums>(b.nv * div, b.nv * w), Sums<D, sums>(a.nv * div, a.nv * w)};
+      return {Sums<D, sums>(b.nv * div, b.nv * g.w), Sums<D, sums>(a.nv * div, a.nv * g.w)};
     }
   };
 
