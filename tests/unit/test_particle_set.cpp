@@ -20,6 +20,10 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.vol[i] = 4 + k;
     f.p[i] = 5 + k;
     f.phase[i] = static_cast<std::int32_t>(i % 2);
+    f.colour[i] = 6 + k;
+    f.normal[i] = Vec<2>{{7 + k, 0}};
+    f.unit_normal[i] = Vec<2>{{0, 8 + k}};
+    f.curvature[i] = 9 + k;
     f.id[i] = static_cast<std::int64_t>(100 + i);
   }
   f.reorder({2, 0, 3, 1});
@@ -35,11 +39,15 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.vol[k], 4 + o);
     EXPECT_EQ(f.p[k], 5 + o);
     EXPECT_EQ(f.phase[k], static_cast<std::int32_t>(old_of[k] % 2));
+    EXPECT_EQ(f.colour[k], 6 + o);
+    EXPECT_EQ(f.normal[k][0], 7 + o);
+    EXPECT_EQ(f.unit_normal[k][1], 8 + o);
+    EXPECT_EQ(f.curvature[k], 9 + o);
     EXPECT_EQ(f.id[k], static_cast<std::int64_t>(100 + old_of[k]));
   }
   int fields = 0;
   f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
-  EXPECT_EQ(fields, 10);  // the test covers every declared field
+  EXPECT_EQ(fields, 14);  // the test covers every declared field
 }
 
 TEST(Gravity, RampsFromZeroToFullValue) {

@@ -234,3 +234,37 @@ TEST(CapillaryStressHuAdams2006, ForceByHandAndMomentum) {
   // The curvature is not computed by this model.
   for (std::size_t a = 0; a < N; ++a) EXPECT_EQ(f.curvature[a], 0);
 }
+
+TEST(NoPenetrationDasDas2009, TwoParticlesByHand) {
+  // Two particles of different phases 0.6 h apart: the force of eq. (30) on a is
+  // ε (P_d⁶ − P_d⁴) r_ab / r², P_d = h/r, equal and opposite on b; nothing beyond r = h or for
+  // particles of one phase.
+  const double dx = 0.1, h = 1.5 * dx, eps = 1e-3;
+  SimulationConfig c = two_phase_open_box(dx);
+  const Vec<2> xa{{0.5, 0.5}}, rab{{0.6 * h * 0.6, 0.6 * h * 0.8}};
+  cases::FluidLattice<2> fl;
+  fl.x = {xa, xa - rab};
+  fl.phase = {0, 1};
+  Solver2 without(c, fl, {});
+  c.interface_sharpness = eps;
+  c.sharpness_model = SimulationConfig::SharpnessModel::DasDas2009;
+  Solver2 with(c, fl, {});
+  const auto& f = with.fluid();
+  const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  const double r = norm(f.x[a] - f.x[b]), pd = h / r;
+  const Vec<2> expect = eps * (std::pow(pd, 6) - std::pow(pd, 4)) / (r * r) * (f.x[a] - f.x[b]);
+  const Vec<2> got_a = f.mass[a] * (f.a[a] - without.fluid().a[a]);
+  const Vec<2> got_b = f.mass[b] * (f.a[b] - without.fluid().a[b]);
+  ASSERT_GT(norm(expect), 0);
+  for (int d = 0; d < 2; ++d) {
+    EXPECT_NEAR(got_a[d], expect[d], 1e-9 * norm(expect));
+    EXPECT_NEAR(got_b[d], -expect[d], 1e-9 * norm(expect));
+  }
+  EXPECT_NEAR(NoPenetrationDasDas2009::pair_force(eps, h * h, Vec<2>{{1.01 * h, 0}}, 1.01 * h * 1.01 * h)[0], 0, 0);
+  fl.phase = {0, 0};
+  Solver2 same(c, fl, {});
+  c.interface_sharpness = 0;
+  Solver2 same_none(c, fl, {});
+  EXPECT_EQ(same.fluid().a[0][0], same_none.fluid().a[0][0]);
+  EXPECT_EQ(same.fluid().a[0][1], same_none.fluid().a[0][1]);
+}

@@ -110,3 +110,8 @@ add_test(NAME smoke_interface_sharpness
          COMMAND sphase run rayleigh_taylor --quiet --overwrite --set time.max_steps=20 --set interface.sharpness=0.1
                  --output ${CMAKE_BINARY_DIR}/smoke/rayleigh_taylor_sharpness)
 set_tests_properties(smoke_interface_sharpness PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The no-penetration force of Das & Das (2009) (paper eq. 30), the alternative sharpness term.
+add_test(NAME smoke_no_penetration
+         COMMAND sphase run rayleigh_taylor --quiet --overwrite --set time.max_steps=20 --set interface.sharpness=1e-6
+                 --set interface.sharpness_model=das_das2009 --output ${CMAKE_BINARY_DIR}/smoke/rayleigh_taylor_no_penetration)
+set_tests_properties(smoke_no_penetration PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -62,6 +62,8 @@ struct SimulationConfig {
   Real sound_speed = 0;          // sound speed of the reference phase [m/s] (sets p0)
   Real background_pressure = 0;  // [Pa]
   Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
+  enum class SharpnessModel { Grenier2009, DasDas2009 };
+  SharpnessModel sharpness_model = SharpnessModel::Grenier2009;  // eq. (29), or the force of eq. (30) (ε in N m)
   std::vector<SurfaceTensionConfig> surface_tension;  // per phase pair; empty: off
   SurfaceTensionModel surface_tension_model = SurfaceTensionModel::CsfMorris2000;
   Real normal_threshold = 0.01;  // ε of the Morris (2000) criterion |n| > ε/h for a reliable normal [-]

@@ -400,6 +400,9 @@ SimulationConfig read_case(CaseDocument& doc) {
     c.interface_sharpness = itf->real("sharpness", 0.0, Range::non_negative());
     if (c.interface_sharpness > 0 && c.phases.size() < 2)
       itf->fail("sharpness", "the interface-sharpness force acts between phases: the case defines only one phase");
+    c.sharpness_model = itf->choice("sharpness_model", {"grenier2009", "das_das2009"}, std::string("grenier2009")) == "grenier2009"
+                            ? SimulationConfig::SharpnessModel::Grenier2009
+                            : SimulationConfig::SharpnessModel::DasDas2009;
     read_surface_tension(*itf, c, names, phase_index);
   }
 

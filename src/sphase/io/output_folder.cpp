@@ -11,6 +11,7 @@
 
 #include "sphase/core/error.hpp"
 #include "sphase/core/text.hpp"
+#include "sphase/diagnostics/interface_summary.hpp"
 #include "sphase/io/csv_log.hpp"
 #include "sphase/io/vtk_writer.hpp"
 
@@ -139,6 +140,11 @@ std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg) {
   for (int d = 0; d < cfg.dim; ++d) cols.push_back(std::string("momentum_") + axes[d]);
   cols.push_back("max_speed");
   for (const auto& ph : cfg.phases) cols.push_back("max_density_deviation_" + ph.name);
+  if (cfg.phases.size() > 1) {  // a case with interfaces: their measures (run/runner.hpp writes them)
+    std::vector<std::string> names;
+    for (const auto& ph : cfg.phases) names.push_back(ph.name);
+    for (auto& c : cfg.dim == 2 ? interface_columns<2>(names) : interface_columns<3>(names)) cols.push_back(c);
+  }
   return cols;
 }
 

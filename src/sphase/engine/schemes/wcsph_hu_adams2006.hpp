@@ -6,7 +6,7 @@
 //             [surface tension: and the smoothed colour (eq. 25); then the interface normal
 //             (eq. 26) and the curvature (eq. 27) over the kept pairs]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
-//   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
+//   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29 or 30)]
 //             [, surface tension: CSF (eq. 28) or the capillary stress of Hu & Adams 2006]
 //             over the kept pairs → a = F/m + g (− settling damping)
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
@@ -34,6 +34,7 @@
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/sharpness/no_penetration_das_das2009.hpp"
 #include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
 #include "sphase/physics/surface_tension/csf_morris2000.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
@@ -61,6 +62,7 @@ class WcsphHuAdams2006 {
   using PressureWeighted = PressureDensityWeightedAdami2012::Term<D>;
   using Viscous = ViscousHuAdams2006::Term<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
+  using NoPenetration = NoPenetrationDasDas2009::Term<D>;
   using Colour = CsfMorris2000::ColourTerm<D>;
   using Normal = CsfMorris2000::NormalTerm<D>;
   using Curvature = CsfMorris2000::CurvatureTerm<D>;
@@ -186,8 +188,10 @@ class WcsphHuAdams2006 {
       }
       f.template operator()<Src, PressureT, Viscous, Sharp...>();
     };
+    const bool das = cfg.sharpness_model == SimulationConfig::SharpnessModel::DasDas2009;
     auto with_sharpness = [&]<Pairs Src, class PressureT>() {
-      if (sharp) with_tension.template operator()<Src, PressureT, Sharpness>();
+      if (sharp && das) with_tension.template operator()<Src, PressureT, NoPenetration>();
+      else if (sharp) with_tension.template operator()<Src, PressureT, Sharpness>();
       else with_tension.template operator()<Src, PressureT>();
     };
     auto with_pressure = [&]<Pairs Src>() {
@@ -401,6 +405,10 @@ class WcsphHuAdams2006 {
       if constexpr (std::is_same_v<T, Viscous>) return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
       else if constexpr (std::is_same_v<T, SurfaceTension>) return SurfaceTension{sigma_};
       else if constexpr (std::is_same_v<T, CapillaryStress>) return CapillaryStress{sigma_};
+      else if constexpr (std::is_same_v<T, NoPenetration>) {
+        const Real h = cfg.h_over_dx * cfg.dx;
+        return NoPenetration{cfg.interface_sharpness, h * h};
+      }
       else return Sharpness{cfg.interface_sharpness};
     };
     return std::tuple<PressureT, Rest...>{pressure, make.template operator()<Rest>()...};
