@@ -20,23 +20,23 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
                                   double dp_tolerance) {
   const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
   const SimulationConfig& cfg = lc.config;
-  SPHASE_REQUIRE(cfg.dim == 2 && cfg.has_surface_tension() && cfg.phases.size() == 2 && cfg.regions.size() == 2 &&
+  SPHASE_REQUIRE(cfg.has_surface_tension() && cfg.phases.size() == 2 && cfg.regions.size() == 2 &&
                      cfg.regions[1].shape == RegionConfig::Shape::Box,
-                 "the square-droplet validation expects a 2-D case with surface tension, an ambient region and a square box");
+                 "the droplet validation expects a case with surface tension, an ambient region and a square (cube) box");
   const RegionConfig& sq = cfg.regions[1];
   const int drop = sq.phase;
   const double a = sq.max[0] - sq.min[0];
   const double sigma = cfg.surface_tension.front().coefficient;
-  const double R = a / std::sqrt(pi);
-  const double dp_ref = sigma / R;
+  // The circle (sphere) of the square's (cube's) area (volume): 2-D Δp = σ/R, R = a/√π;
+  // 3-D Δp = 2σ/R, R = a (3/(4π))^(1/3) (paper eq. 42, METHOD.md reading).
+  const double R = cfg.dim == 2 ? a / std::sqrt(pi) : a * std::cbrt(3 / (4 * pi));
+  const double dp_ref = (cfg.dim == 2 ? 1 : 2) * sigma / R;
   return dispatch(cfg, [&]<int D, class K>() -> std::vector<Check> {
-    if constexpr (D != 2) {
-      throw Error("the square-droplet validation is 2-D");
-    } else {
-      WcsphSolver<2, K> s(cfg, cases::fill_fluid<2>(cfg), cases::fill_walls<2>(cfg));
+    {
+      WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
       struct Row { double t, dp, circularity, max_speed, kinetic_energy, area; };
       std::vector<Row> rows;
-      auto measure = [&](const WcsphSolver<2, K>& sv) {
+      auto measure = [&](const WcsphSolver<D, K>& sv) {
         const auto m = summarise_interface(sv.fluid(), sv.fluid_cells(), sv.kernel(), sv.box(), 2, sv.kernel().support(),
                                            0.5 * cfg.dx);
         const auto g = summarise(sv.fluid(), sv.eos());
@@ -44,7 +44,7 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
                         m.phases[static_cast<std::size_t>(drop)].volume});
       };
       RunOptions opt{output, false, true, lc.resolved_toml};
-      Runner<2, K> runner(s, opt);
+      Runner<D, K> runner(s, opt);
       const RunResult rr = runner.run(measure);
       // The jump at steady state: the mean over the outputs of the last quarter of the run.
       double dp = 0, n = 0;
@@ -64,11 +64,14 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
         }
       });
       io::write_file_atomic(output / "droplet_particles.csv", [&](std::ostream& os) {
-        os << "x,y,pressure,phase,speed\n";
+        os << "r,pressure,phase,speed\n";  // r: distance from the drop's centroid
         const auto& f = s.fluid();
+        const auto m = summarise_interface(f, s.fluid_cells(), s.kernel(), s.box(), 2, s.kernel().support(), 0.5 * cfg.dx);
+        const Vec<D> c = m.phases[static_cast<std::size_t>(drop)].centroid;
         char buf[160];
         for (std::size_t i = 0; i < f.size(); ++i) {
-          std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.10g,%d,%.6g\n", f.x[i][0], f.x[i][1], f.p[i], f.phase[i], norm(f.v[i]));
+          std::snprintf(buf, sizeof buf, "%.8g,%.10g,%d,%.6g\n", norm(s.box().min_image(f.x[i] - c)), f.p[i], f.phase[i],
+                        norm(f.v[i]));
           os << buf;
         }
       });
@@ -77,12 +80,13 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
       if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
       else std::printf("sphase: plot written to %s\n", (output / "square_droplet.png").string().c_str());
       const Row& last = rows.back();
-      std::printf("%s: %zu particles (dx = %.5g), sigma/R = %.6g (R = a/sqrt(pi) = %.6g); final dp = %.6g, circularity %.5f, "
+      std::printf("%s: %zu particles (dx = %.5g), Laplace jump %.6g (R = %.6g); final dp = %.6g, circularity %.5f, "
                   "max |u| = %.4g at t = %.4g, %.4g at t = 1, kinetic energy %.4g; %.3g fluid particle-steps/s\n",
                   case_name.c_str(), s.fluid().size(), cfg.dx, dp_ref, R, last.dp, last.circularity, last.max_speed, last.t,
                   u_t1, last.kinetic_energy, rr.particle_steps_per_second);
-      return {{"pressure_jump_last_quarter_mean", dp, dp_ref, dp_tolerance, true},
-              {"circularity_final", last.circularity, 1.0, 0.01, true}};
+      std::vector<Check> checks{{"pressure_jump_last_quarter_mean", dp, dp_ref, dp_tolerance, true}};
+      if (D == 2) checks.push_back({"circularity_final", last.circularity, 1.0, 0.01, true});
+      return checks;
     }
   });
 }

@@ -445,6 +445,8 @@ const std::vector<Validation>& registry() {
        [](Context& c) { return square_droplet("square_droplet_ratio1000", c.output, c.sets, 0.02); }},
       {"square_droplet_capillary_stress", "square-to-circle droplet with the capillary stress of Hu & Adams (2006): pressure jump within 1 % of sigma/R",
        [](Context& c) { return square_droplet("square_droplet_capillary_stress", c.output, c.sets, 0.01); }},
+      {"cube_to_sphere", "cube-to-sphere droplet, 3-D (CSF surface tension), 30^3: pressure jump within 3 % of 2 sigma/R",
+       [](Context& c) { return square_droplet("cube_to_sphere", c.output, c.sets, 0.03); }},
       {"hysing_case1", "rising bubble of Hysing et al. (2009), test case 1: circularity, rise velocity, centroid vs MooNMD (2 %, times 5 %)",
        [](Context& c) { return hysing_case1("hysing_case1", c.output, c.sets); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
