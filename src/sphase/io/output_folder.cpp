@@ -35,6 +35,9 @@ bool is_final_output_name(std::string_view name) {
   // fluid_NNNNNN.vtp
   if (name.size() > 10 && name.starts_with("fluid_") && name.ends_with(".vtp"))
     return all_digits(name.substr(6, name.size() - 10));
+  // interface_NNNNNN.csv (the colour-0.5 contour beside each snapshot of a 2-D case with interfaces)
+  if (name.size() > 14 && name.starts_with("interface_") && name.ends_with(".csv"))
+    return all_digits(name.substr(10, name.size() - 14));
   return false;
 }
 

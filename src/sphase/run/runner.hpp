@@ -255,6 +255,30 @@ class Runner {
     std::snprintf(name, sizeof name, "fluid_%06ld.vtp", file_index_);
     write_vtp(opt_.output_dir / name);
     pvd_->add(s_.time(), name);
+    if constexpr (D == 2)
+      if (s_.config().phases.size() > 1) {  // the colour-0.5 contour of the phase of smallest volume
+        std::snprintf(name, sizeof name, "interface_%06ld.csv", file_index_);
+        write_interface_contour(opt_.output_dir / name);
+      }
+  }
+
+  void write_interface_contour(const std::filesystem::path& file) {
+    const auto& f = s_.fluid();
+    std::vector<Real> volume(s_.config().phases.size(), 0);
+    for (std::size_t i = 0; i < f.size(); ++i) volume[static_cast<std::size_t>(f.phase[i])] += f.vol[i];
+    int phase = 0;
+    for (std::size_t k = 0; k < volume.size(); ++k)
+      if (volume[k] > 0 && (volume[static_cast<std::size_t>(phase)] <= 0 || volume[k] < volume[static_cast<std::size_t>(phase)]))
+        phase = static_cast<int>(k);
+    const auto segs = colour_contour(f, s_.fluid_cells(), s_.kernel(), phase, s_.box(), 0.5 * s_.config().dx);
+    io::write_file_atomic(file, [&](std::ostream& os) {
+      os << "x0,y0,x1,y1\n";
+      char buf[128];
+      for (const auto& sg : segs) {
+        std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g\n", sg.a[0], sg.a[1], sg.b[0], sg.b[1]);
+        os << buf;
+      }
+    });
   }
 
   void write_diagnostics() {
