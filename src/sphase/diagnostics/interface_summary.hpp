@@ -5,7 +5,8 @@
 // over the particles farther than `exclusion` from any particle of another phase, i.e. outside
 // the smoothed interface); in 2-D the circularity of the dispersed phase (perimeter of the
 // circle of its area over the length of its colour-0.5 contour, diagnostics/interface_contour).
-// The dispersed phase is the one of smallest volume. On periodic axes the centroid is the
+// The micro-mixing measure is the fraction of particles whose neighbours within `exclusion` are
+// mostly (more than half) of another phase. The dispersed phase is the one of smallest volume. On periodic axes the centroid is the
 // circular mean, so that a drop that crosses the boundary keeps its centroid.
 #include <cmath>
 #include <cstdint>
@@ -34,6 +35,7 @@ struct InterfaceSummary {
   Real pressure_jump = 0;    // interior pressure of the dispersed phase minus the continuous one [Pa]
   Real circularity = 0;      // 2-D; 0 in 3-D [-]
   Real contour_length = 0;   // 2-D, of the dispersed phase's colour-0.5 contour [m]
+  Real mixed_fraction = 0;   // particles whose neighbours are mostly of another phase / all [-]
 };
 
 /// Measures of the fluid `f` of `phase_count` phases. `cells` must be valid for queries of radius
@@ -58,15 +60,18 @@ InterfaceSummary<D> summarise_interface(const FluidSet<D>& f, const CellList<D>&
       sin_sum[k][d] += f.vol[i] * std::sin(theta);
       plain[k][d] += f.vol[i] * f.x[i][d];
     }
-    bool interior = true;
+    std::size_t same = 0, other = 0;  // neighbours (self included) of its phase and of others
     cells.for_each_neighbor(f.x[i], f.x, exclusion, [&](std::uint32_t b, const Vec<D>&, Real) {
-      interior = interior && f.phase[b] == f.phase[i];
+      (f.phase[b] == f.phase[i] ? same : other) += 1;
     });
+    const bool interior = other == 0;
+    if (other > same) s.mixed_fraction += 1;
     if (interior) {
       m.interior_pressure += f.p[i];
       ++m.interior;
     }
   }
+  if (f.size() > 0) s.mixed_fraction /= static_cast<Real>(f.size());
   for (std::size_t k = 0; k < np; ++k) {
     PhaseMeasures<D>& m = s.phases[k];
     if (mass[k] > 0) m.velocity = m.velocity / mass[k];
@@ -109,6 +114,7 @@ std::vector<std::string> interface_columns(const std::vector<std::string>& names
   }
   cols.push_back("pressure_jump");
   if (D == 2) cols.push_back("circularity");
+  cols.push_back("mixed_fraction");
   return cols;
 }
 
@@ -123,6 +129,7 @@ void append_interface_row(const InterfaceSummary<D>& s, std::vector<double>& row
   }
   row.push_back(s.pressure_jump);
   if (D == 2) row.push_back(s.circularity);
+  row.push_back(s.mixed_fraction);
 }
 
 }  // namespace sphase
