@@ -22,6 +22,9 @@ sphase_add_validation(rayleigh_benard_onset 900 validation)
 # The heated cavity misses some of its targets (docs/validation.md): run by hand, not in CI.
 sphase_add_validation(heated_cavity 1800 slow)
 sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)
+# Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
+sphase_add_validation(square_droplet 300 validation)
+sphase_add_validation(square_droplet_ratio1000 600 validation)
 
 # Every built-in case runs a few steps.
 file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
@@ -113,3 +116,8 @@ add_test(NAME smoke_interface_sharpness
          COMMAND sphase run rayleigh_taylor --quiet --overwrite --set time.max_steps=20 --set interface.sharpness=0.1
                  --output ${CMAKE_BINARY_DIR}/smoke/rayleigh_taylor_sharpness)
 set_tests_properties(smoke_interface_sharpness PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The no-penetration force of Das & Das (2009) (paper eq. 30), the alternative sharpness term.
+add_test(NAME smoke_no_penetration
+         COMMAND sphase run rayleigh_taylor --quiet --overwrite --set time.max_steps=20 --set interface.sharpness=1e-6
+                 --set interface.sharpness_model=das_das2009 --output ${CMAKE_BINARY_DIR}/smoke/rayleigh_taylor_no_penetration)
+set_tests_properties(smoke_no_penetration PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -34,6 +34,11 @@ namespace sphase {
   X(T, Real, "K", "temperature", "temperature")                                                  \
   X(H, Real, "J/kg", "enthalpy", "specific enthalpy (c T without phase change)")                 \
   X(dHdt, Real, "W/kg", "heating_rate", "rate of the specific enthalpy (conduction)")            \
+  /* Interface fields (surface tension, paper eqs. 25-27): */                                    \
+  X(colour, Real, "-", "colour", "smoothed colour c~ of the surface-tension phase pair (eq. 25)") \
+  X(normal, VecD, "1/m", "interface_normal", "interface normal n = grad c~ (eq. 26); 0 where unreliable (Morris 2000)") \
+  X(unit_normal, VecD, "-", "unit_normal", "n / |n| where n is reliable, else 0")                   \
+  X(curvature, Real, "1/m", "curvature", "interface curvature kappa = -div(unit normal) (eq. 27)")  \
   X(id, std::int64_t, "-", "id", "particle identifier, unique over the run and its restarts")
 
 #define SPHASE_WALL_FIELDS(X)                                                                    \

@@ -63,6 +63,13 @@ struct RegionConfig {
   std::string temperature;             // initial temperature here (a number or an expression of x, y, z); "": the default [K]
 };
 
+/// Surface tension between two phases (paper eqs. 25-28).
+enum class SurfaceTensionModel { CsfMorris2000, CapillaryStressHuAdams2006 };
+struct SurfaceTensionConfig {
+  int phase_a = 0, phase_b = 1;  // colour 1 in phase_a, 0 in phase_b
+  Real coefficient = 0;          // σ [N/m]
+};
+
 struct SimulationConfig {
   std::string name = "case";
   int dim = 2;
@@ -82,6 +89,12 @@ struct SimulationConfig {
   Real background_pressure = 0;  // [Pa]
   Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
   HeatConfig heat;
+  enum class SharpnessModel { Grenier2009, DasDas2009 };
+  SharpnessModel sharpness_model = SharpnessModel::Grenier2009;  // eq. (29), or the force of eq. (30) (ε in N m)
+  std::vector<SurfaceTensionConfig> surface_tension;  // per phase pair; empty: off
+  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::CsfMorris2000;
+  Real normal_threshold = 0.01;  // ε of the Morris (2000) criterion |n| > ε/h for a reliable normal [-]
+  bool has_surface_tension() const { return !surface_tension.empty() && surface_tension.front().coefficient > 0; }
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]

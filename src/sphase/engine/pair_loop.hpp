@@ -17,6 +17,9 @@
 //   struct Particle {...};  Particle particle(const FluidView<D, reads>&, i) const;
 //   PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>&) const;
 //   optional: Sums<D, sums> self(const Particle& a) const;             (the b = a term)
+//   (a term with a self part and no pair part is a per-particle term of its pass)
+//   optional: static constexpr bool needs_fluid_w = true;  a ListKeep pass with such a term also
+//             keeps W of the fluid pairs, and a Kept pass with one hands it on (g.w; else 0)
 //   optional: Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>&, w,
 //                                     const PairGeometry<D>&) const;
 // A term reads fields only through its views, which offer exactly the declared fields (a
@@ -50,10 +53,11 @@ enum class Pairs {
 };
 
 /// Pairs within the support found by a ListKeep pass, compacted to the front of each
-/// particle's list slots: neighbour, (dW/dr)/r (and W for fluid–wall pairs), count per particle.
+/// particle's list slots: neighbour, (dW/dr)/r (and W for fluid–wall pairs; for fluid pairs when
+/// a term of the pass needs it), count per particle.
 struct KeptPairs {
   std::vector<std::uint32_t> fluid_j, fluid_n, wall_j, wall_n;
-  std::vector<Real> fluid_f, wall_w, wall_f;
+  std::vector<Real> fluid_f, fluid_w, wall_w, wall_f;
 };
 
 /// Per-thread accumulators of the passes: one buffer per thread, reused by every pass of a
@@ -123,6 +127,16 @@ concept HasWallPair = requires(const Term& t, const typename Term::Particle& a,
   t.wall_pair(a, wv, std::size_t{}, g);
 };
 
+template <class Term, class = void> struct NeedsFluidW : std::false_type {};
+template <class Term> struct NeedsFluidW<Term, std::void_t<decltype(Term::needs_fluid_w)>> : std::bool_constant<Term::needs_fluid_w> {};
+
+template <class Term, int D>
+concept HasPair = requires(const Term& t, const typename Term::Particle& a, const PairGeometry<D>& g) { t.pair(a, a, g); };
+
+/// A term's sums as seen by fluid–fluid pairs: none if it is a per-particle term (self only).
+template <class Term, int D>
+struct PairSumsOf { using type = std::conditional_t<HasPair<Term, D>, typename Term::sums, SumList<>>; };
+
 /// A term's sums as seen by fluid–wall pairs: none if it has no wall pair.
 template <class Term, int D>
 struct WallSumsOf { using type = std::conditional_t<HasWallPair<Term, D>, typename Term::sums, SumList<>>; };
@@ -167,6 +181,8 @@ class PairPass {
   static constexpr bool wall_terms = (detail::HasWallPair<Terms, D> || ...);
   // Contributions go to neighbours (and need a barrier before finishing) only over fluid pairs.
   static constexpr bool scatters = fluid_pairs;
+  // W of the fluid pairs is kept (ListKeep) or read back (Kept) for the terms that need it.
+  static constexpr bool fluid_w = (detail::NeedsFluidW<Terms>::value || ...);
 
   /// Sizes the kept-pair arrays; call outside the parallel region.
   template <class Kernel>
@@ -175,6 +191,7 @@ class PairPass {
       c.kept->fluid_f.resize(c.fluid_nbrs->entry_count());
       c.kept->fluid_j.resize(c.fluid_nbrs->entry_count());
       c.kept->fluid_n.resize(c.fluid->size());
+      if constexpr (fluid_w) c.kept->fluid_w.resize(c.fluid_nbrs->entry_count());
     }
     if constexpr (WallSrc == Pairs::ListKeep) {
       c.kept->wall_f.resize(c.wall_nbrs->entry_count());
@@ -220,7 +237,7 @@ class PairPass {
           for (std::size_t k = b0; k < e0; ++k) {
             const std::uint32_t j = kept.fluid_j[k];
             const Vec<D> r = box.min_image(xi - x[j]);
-            pair(j, PairGeometry<D>{r, norm2(r), 0, kept.fluid_f[k]});
+            pair(j, PairGeometry<D>{r, norm2(r), fluid_w ? kept.fluid_w[k] : Real(0), kept.fluid_f[k]});
           }
           np += 2 * kept.fluid_n[i];
         } else {
@@ -236,6 +253,7 @@ class PairPass {
             if constexpr (FluidSrc == Pairs::ListKeep) {
               kept.fluid_j[kc] = j;
               kept.fluid_f[kc] = f;
+              if constexpr (fluid_w) kept.fluid_w[kc] = w;
               kc += r2 < r2max;
             } else {
               np += 2 * (r2 < r2max);
@@ -322,9 +340,12 @@ class PairPass {
   static void pair_terms(const std::tuple<Terms...>& t, const Pa& pa, const Pa& pb, const PairGeometry<D>& g, Total& to_a,
                          Total& to_b, std::index_sequence<K...>) {
     ([&] {
-      const auto r = std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g);
-      detail::fold_into<K, typename Terms::sums...>(to_a, r.to_a, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
-      detail::fold_into<K, typename Terms::sums...>(to_b, r.to_b, typename std::tuple_element_t<K, std::tuple<Terms...>>::sums{});
+      using T = std::tuple_element_t<K, std::tuple<Terms...>>;
+      if constexpr (detail::HasPair<T, D>) {
+        const auto r = std::get<K>(t).pair(std::get<K>(pa), std::get<K>(pb), g);
+        detail::fold_into<K, typename detail::PairSumsOf<Terms, D>::type...>(to_a, r.to_a, typename T::sums{});
+        detail::fold_into<K, typename detail::PairSumsOf<Terms, D>::type...>(to_b, r.to_b, typename T::sums{});
+      }
     }(), ...);
   }
   // A fluid–wall pair's contribution to a, folded over the terms that have wall pairs.

@@ -11,6 +11,7 @@
 
 #include "sphase/core/error.hpp"
 #include "sphase/core/text.hpp"
+#include "sphase/diagnostics/interface_summary.hpp"
 #include "sphase/io/csv_log.hpp"
 #include "sphase/io/vtk_writer.hpp"
 
@@ -34,6 +35,9 @@ bool is_final_output_name(std::string_view name) {
   // fluid_NNNNNN.vtp
   if (name.size() > 10 && name.starts_with("fluid_") && name.ends_with(".vtp"))
     return all_digits(name.substr(6, name.size() - 10));
+  // interface_NNNNNN.csv (the colour-0.5 contour beside each snapshot of a 2-D case with interfaces)
+  if (name.size() > 14 && name.starts_with("interface_") && name.ends_with(".csv"))
+    return all_digits(name.substr(10, name.size() - 14));
   return false;
 }
 
@@ -140,6 +144,11 @@ std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg) {
   cols.push_back("max_speed");
   for (const auto& ph : cfg.phases) cols.push_back("max_density_deviation_" + ph.name);
   if (cfg.heat.enabled) cols.push_back("total_heat");
+  if (cfg.phases.size() > 1) {  // a case with interfaces: their measures (run/runner.hpp writes them)
+    std::vector<std::string> names;
+    for (const auto& ph : cfg.phases) names.push_back(ph.name);
+    for (auto& c : cfg.dim == 2 ? interface_columns<2>(names) : interface_columns<3>(names)) cols.push_back(c);
+  }
   return cols;
 }
 

@@ -16,6 +16,7 @@
 #include "sphase/io/atomic_file.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/validation_cases/check.hpp"
+#include "sphase/validation_cases/surface_tension.hpp"
 
 namespace sphase::validation {
 
@@ -660,6 +661,16 @@ const std::vector<Validation>& registry() {
        })},
       {"rayleigh_benard_onset", "onset of Rayleigh-Benard convection: growth/decay at Ra = 1500 and 1900, critical Ra vs 1707.76",
        dispatch_case("rayleigh_benard", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_benard_onset<D, K>(c, lc); })},
+      {"square_droplet", "square-to-circle droplet (CSF surface tension), density ratio 1: pressure jump within 1 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet", c.output, c.sets, 0.01); }},
+      {"square_droplet_ratio1000", "square-to-circle droplet at density ratio 1000 (settled by damping to t = 6): pressure jump within 2 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet_ratio1000", c.output, c.sets, 0.02); }},
+      {"square_droplet_capillary_stress", "square-to-circle droplet with the capillary stress of Hu & Adams (2006): pressure jump within 1 % of sigma/R",
+       [](Context& c) { return square_droplet("square_droplet_capillary_stress", c.output, c.sets, 0.01); }},
+      {"cube_to_sphere", "cube-to-sphere droplet, 3-D (CSF surface tension), 30^3: pressure jump within 3 % of 2 sigma/R",
+       [](Context& c) { return square_droplet("cube_to_sphere", c.output, c.sets, 0.03); }},
+      {"hysing_case1", "rising bubble of Hysing et al. (2009), test case 1: circularity, rise velocity, centroid vs MooNMD (2 %, times 5 %)",
+       [](Context& c) { return hysing_case1("hysing_case1", c.output, c.sets); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
   };

@@ -3,17 +3,21 @@
 // list of passes and its integrator:
 //   density   number density σ (eq. 14) → ρ, V, p (Tait per phase, eq. 31); keeps the pairs
 //             [continuity form: V = m/ρ, p; the rate pass (eq. 11) runs inside the step]
+//             [surface tension: and the smoothed colour (eq. 25); then the interface normal
+//             (eq. 26) and the curvature (eq. 27) over the kept pairs]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
-//   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29)]
+//   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29 or 30)]
+//             [, surface tension: CSF (eq. 28) or the capillary stress of Hu & Adams 2006]
 //             [, heat conduction (eq. 19)] over the kept pairs → a = F/m + g (− settling
 //             damping) [× Boussinesq factor], dH/dt = Q/m
 // With heat transfer the specific enthalpy H is kicked with the velocity (T = H/c); the
 // non-Boussinesq form (Szewc et al. 2011) enters the equation of state instead of the body
-// force. A conduction-only case (solids) keeps the particles still and runs the density pass
-// once and then only the conduction pass.
+// force. A conduction-only case (solids) keeps the particles still and runs the density, wall
+// and conduction passes only.
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
-// order), adaptive step from the acoustic CFL, viscous and body-force limits. Run-time choices
-// (density form, pressure form, sharpness on/off) select a compiled pass once per evaluation;
+// order), adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
+// choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
+// compiled passes once per evaluation;
 // the loops never branch on them.
 #include <omp.h>
 
@@ -39,6 +43,9 @@
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/sharpness/no_penetration_das_das2009.hpp"
+#include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
+#include "sphase/physics/surface_tension/csf_morris2000.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
 namespace sphase {
@@ -65,6 +72,12 @@ class WcsphHuAdams2006 {
   using Viscous = ViscousHuAdams2006::Term<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
   using Conduction = ConductionClearyMonaghan1999::Term<D>;
+  using NoPenetration = NoPenetrationDasDas2009::Term<D>;
+  using Colour = CsfMorris2000::ColourTerm<D>;
+  using Normal = CsfMorris2000::NormalTerm<D>;
+  using Curvature = CsfMorris2000::CurvatureTerm<D>;
+  using SurfaceTension = CsfMorris2000::ForceTerm<D>;
+  using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -73,6 +86,11 @@ class WcsphHuAdams2006 {
   using WallPass = WallScatterPass<D, WallExtrapolation>;
   using WallExtrapolationThermal = typename WallAdami2012<D>::ThermalTerm;  // with heat transfer
   template <Pairs FluidSrc, class... Terms> using ForcePass = PairPass<D, FluidSrc, Pairs::Kept, Terms...>;
+  // Surface tension: the density pass also sums the colour; normals and curvature over the kept pairs.
+  using ColourDensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity, Colour>;
+  using NormalPass = PairPass<D, Pairs::Kept, Pairs::None, Normal>;
+  using CurvaturePass = PairPass<D, Pairs::Kept, Pairs::None, Curvature>;
+  using InterfaceFields = FieldList<fluid_field::colour, fluid_field::normal, fluid_field::unit_normal, fluid_field::curvature>;
 
   /// Fluid fields the scheme uses: its terms' declarations and the integrator's own (x, v, a,
   /// mass, id; drho with the continuity form).
@@ -82,6 +100,7 @@ class WcsphHuAdams2006 {
     m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | force_reads(cfg).fluid;
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
     if (cfg.heat.enabled) m |= FieldList<fluid_field::T, fluid_field::H, fluid_field::dHdt>::mask;
+    if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
     return m;
   }
   /// Wall fields: all, less the thermal ones without heat transfer.
@@ -108,8 +127,14 @@ class WcsphHuAdams2006 {
       changed |= writes;
       changed_walls |= wall_writes;
     };
-    pass(continuity ? FieldMask{0} : NumberDensity::reads::mask, 0,
-         continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask, 0);
+    const bool tension = cfg.has_surface_tension();
+    pass(continuity ? FieldMask{0} : NumberDensity::reads::mask | (tension ? Colour::reads::mask : 0), 0,
+         continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask | (tension ? FieldList<colour>::mask : 0), 0);
+    if (tension) {
+      pass(Normal::reads::mask, 0, FieldList<normal, unit_normal>::mask, 0);
+      if (cfg.surface_tension_model == SurfaceTensionModel::CsfMorris2000)
+        pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
+    }
     pass(cfg.heat.enabled ? WallExtrapolationThermal::reads::mask : WallExtrapolation::reads::mask, 0, 0,
          FieldList<wall_field::p, wall_field::v_ghost>::mask);
     const HaloFields force = force_reads(cfg);
@@ -133,6 +158,12 @@ class WcsphHuAdams2006 {
     for (int d = 0; d < D; ++d) gravity_.g[d] = cfg.gravity.empty() ? 0 : cfg.gravity[d];
     gravity_.ramp_time = cfg.gravity_ramp_time;
     w_self_ = kernel.value(0);
+    if (cfg.has_surface_tension()) {
+      const SurfaceTensionConfig& st = cfg.surface_tension.front();
+      sigma_ = st.coefficient;
+      colour_phase_ = st.phase_a;
+      tension_rho_min_ = std::min(cfg.phases[st.phase_a].density, cfg.phases[st.phase_b].density);
+    }
     if (cfg.heat.enabled) {
       const HeatConfig& heat = cfg.heat;
       for (const auto& ph : cfg.phases) {
@@ -194,7 +225,10 @@ class WcsphHuAdams2006 {
   /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
   /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
   /// its terms. One compiled pass per combination; the choice is made here, once per step.
-  /// A conduction-only case (solids) has Conduction alone.
+  /// Surface tension (summation only) adds its term after the sharpness term (the CSF force
+  /// or the capillary stress); its presence in the list also selects the colour, normal [and
+  /// curvature] passes (evaluate_with). Heat conduction comes last. A conduction-only case
+  /// (solids) has Conduction alone.
   template <class F>
   static void with_force_terms(const SimulationConfig& cfg, F&& f) {
     const bool sharp = cfg.interface_sharpness > 0;
@@ -204,13 +238,27 @@ class WcsphHuAdams2006 {
       else f.template operator()<Pairs::List, Conduction>();
       return;
     }
+    const bool tension = cfg.has_surface_tension();
+    const bool stress = cfg.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006;
     auto with_heat = [&]<Pairs Src, class... T>() {
       if (heat) f.template operator()<Src, T..., Conduction>();
       else f.template operator()<Src, T...>();
     };
+    auto with_tension = [&]<Pairs Src, class PressureT, class... Sharp>() {
+      if constexpr (Src == Pairs::Kept) {
+        if (tension) {
+          if (stress) with_heat.template operator()<Src, PressureT, Viscous, Sharp..., CapillaryStress>();
+          else with_heat.template operator()<Src, PressureT, Viscous, Sharp..., SurfaceTension>();
+          return;
+        }
+      }
+      with_heat.template operator()<Src, PressureT, Viscous, Sharp...>();
+    };
+    const bool das = cfg.sharpness_model == SimulationConfig::SharpnessModel::DasDas2009;
     auto with_sharpness = [&]<Pairs Src, class PressureT>() {
-      if (sharp) with_heat.template operator()<Src, PressureT, Viscous, Sharpness>();
-      else with_heat.template operator()<Src, PressureT, Viscous>();
+      if (sharp && das) with_tension.template operator()<Src, PressureT, NoPenetration>();
+      else if (sharp) with_tension.template operator()<Src, PressureT, Sharpness>();
+      else with_tension.template operator()<Src, PressureT>();
     };
     auto with_pressure = [&]<Pairs Src>() {
       if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
@@ -292,8 +340,8 @@ class WcsphHuAdams2006 {
   /// The end-of-step scan without a kick (after construction or a restore).
   StepScan scan(System& s) { return kick_and_scan(s, 0); }
 
-  /// Next time step from the acoustic, viscous, body-force and thermal limits (and the case's
-  /// maximum); a conduction-only case has the thermal limit alone.
+  /// Next time step from the acoustic, viscous, body-force, thermal and capillary limits (and
+  /// the case's maximum); a conduction-only case has the thermal limit alone.
   Real time_step(System& s, const StepScan& scan) const {
     const Real h = s.kernel.h;
     Real dt = std::numeric_limits<Real>::infinity();
@@ -315,6 +363,10 @@ class WcsphHuAdams2006 {
     if (scan.amax2 > 0) {
       const Real df = s.cfg.force_factor * std::sqrt(h / std::sqrt(scan.amax2));
       if (df < dt) { dt = df; s.limit = StepLimit::BodyForce; }
+    }
+    if (sigma_ > 0) {  // capillary waves: Δt ≤ 0.25 √(ρ_min h³ / (2π σ)) (Brackbill et al. 1992)
+      const Real dc = 0.25 * std::sqrt(tension_rho_min_ * h * h * h / (2 * pi * sigma_));
+      if (dc < dt) { dt = dc; s.limit = StepLimit::Capillary; }
     }
     if (s.cfg.dt_max > 0 && s.cfg.dt_max < dt) { dt = s.cfg.dt_max; s.limit = StepLimit::Maximum; }
     return dt;
@@ -449,7 +501,11 @@ class WcsphHuAdams2006 {
   template <Pairs ForceSrc, class PressureT, class... ForceTerms>
   void evaluate_with(System& s) {
     constexpr bool heat = (std::is_same_v<ForceTerms, Conduction> || ...);
-    DensityPass density;
+    constexpr bool csf = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
+    constexpr bool tension = csf || (std::is_same_v<ForceTerms, CapillaryStress> || ...);
+    std::conditional_t<tension, ColourDensityPass, DensityPass> density;
+    NormalPass normal;
+    CurvaturePass curvature;
     StatePass state;
     std::conditional_t<heat, WallScatterPass<D, WallExtrapolationThermal>, WallPass> wall;
     ForcePass<ForceSrc, PressureT, ForceTerms...> force;
@@ -459,6 +515,8 @@ class WcsphHuAdams2006 {
     const bool summation = s.cfg.density == DensityMethod::Summation;
     if (summation) density.prepare(ctx);
     else state.prepare(ctx);
+    if constexpr (tension) normal.prepare(ctx);
+    if constexpr (csf) curvature.prepare(ctx);
     wall.prepare(nw, nph > 1 ? nph + 1 : 1);
     force.prepare(ctx);
     wall_phase_pressure_.resize(nw * nph);
@@ -467,7 +525,13 @@ class WcsphHuAdams2006 {
     const Real damping = s.time < s.cfg.damping_until ? s.cfg.damping_rate : 0;  // settling only
     const Real p_bg = s.cfg.background_pressure;
     const std::tuple<PressureT, ForceTerms...> force_terms = make_force_terms<PressureT, ForceTerms...>(s.cfg);
-    const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
+    const auto density_terms = [&] {
+      if constexpr (tension) return std::tuple<NumberDensity, Colour>{NumberDensity{w_self_}, Colour{colour_phase_, w_self_}};
+      else return std::tuple<NumberDensity>{NumberDensity{w_self_}};
+    }();
+    const std::tuple<Normal> normal_terms{Normal{}};
+    const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
+    const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const auto wall_term = [&] {
       if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, t_ref_, k_.data(), eta2_};
       else return WallExtrapolation{nph > 1};
@@ -486,7 +550,23 @@ class WcsphHuAdams2006 {
           f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
           f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
           f.p[i] = pressure_of(f, eos, i);
+          if constexpr (tension)
+            f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
         });
+        if constexpr (tension) {
+          normal.run(ctx, normal_terms, [&](std::size_t i, const auto& sum) {
+            const VecD n = sum.template get<sum::colour_gradient>();
+            const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
+            f.normal[i] = ok ? n : VecD{};
+            f.unit_normal[i] = ok ? n / norm(n) : VecD{};
+          });
+          if constexpr (csf) curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
+            // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
+            f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
+                                                                                     sum.template get<sum::reliable_weight>())
+                                                         : Real(0);
+          });
+        }
       } else {
         state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
           f.vol[i] = f.mass[i] / f.rho[i];
@@ -517,6 +597,7 @@ class WcsphHuAdams2006 {
       });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
+    if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();  // 0 for a pass not run
   }
 
   // Pressure of particle i from its density: the phase's Tait law, with the reference density
@@ -541,6 +622,13 @@ class WcsphHuAdams2006 {
       return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
     } else if constexpr (std::is_same_v<T, Sharpness>) {
       return Sharpness{cfg.interface_sharpness};
+    } else if constexpr (std::is_same_v<T, NoPenetration>) {
+      const Real h = cfg.h_over_dx * cfg.dx;
+      return NoPenetration{cfg.interface_sharpness, h * h};
+    } else if constexpr (std::is_same_v<T, SurfaceTension>) {
+      return SurfaceTension{sigma_};
+    } else if constexpr (std::is_same_v<T, CapillaryStress>) {
+      return CapillaryStress{sigma_};
     } else {
       static_assert(std::is_same_v<T, Conduction>);
       return Conduction{k_pair_.data(), k_.data(), nph, eta2_};
@@ -612,6 +700,8 @@ class WcsphHuAdams2006 {
   std::vector<Real> mu_;
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
+  Real sigma_ = 0, tension_rho_min_ = 0;  // surface tension of the phase pair [N/m], its smaller density
+  std::int32_t colour_phase_ = 0;         // the pair's first phase (colour 1)
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
   // Heat transfer.

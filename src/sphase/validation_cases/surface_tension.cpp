@@ -1,0 +1,172 @@
+#include "sphase/validation_cases/surface_tension.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "sphase/diagnostics/interface_summary.hpp"
+#include "sphase/engine/dispatch.hpp"
+#include "sphase/io/atomic_file.hpp"
+#include "sphase/io/case_config.hpp"
+#include "sphase/run/runner.hpp"
+
+namespace sphase::validation {
+
+namespace fs = std::filesystem;
+
+std::vector<Check> square_droplet(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets,
+                                  double dp_tolerance) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.has_surface_tension() && cfg.phases.size() == 2 && cfg.regions.size() == 2 &&
+                     cfg.regions[1].shape == RegionConfig::Shape::Box,
+                 "the droplet validation expects a case with surface tension, an ambient region and a square (cube) box");
+  const RegionConfig& sq = cfg.regions[1];
+  const int drop = sq.phase;
+  const double a = sq.max[0] - sq.min[0];
+  const double sigma = cfg.surface_tension.front().coefficient;
+  // The circle (sphere) of the square's (cube's) area (volume): 2-D Δp = σ/R, R = a/√π;
+  // 3-D Δp = 2σ/R, R = a (3/(4π))^(1/3) (paper eq. 42, METHOD.md reading).
+  const double R = cfg.dim == 2 ? a / std::sqrt(pi) : a * std::cbrt(3 / (4 * pi));
+  const double dp_ref = (cfg.dim == 2 ? 1 : 2) * sigma / R;
+  return dispatch(cfg, [&]<int D, class K>() -> std::vector<Check> {
+    {
+      WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+      struct Row { double t, dp, circularity, max_speed, kinetic_energy, area; };
+      std::vector<Row> rows;
+      auto measure = [&](const WcsphSolver<D, K>& sv) {
+        const auto m = summarise_interface(sv.fluid(), sv.fluid_cells(), sv.kernel(), sv.box(), 2, sv.kernel().support(),
+                                           0.5 * cfg.dx);
+        const auto g = summarise(sv.fluid(), sv.eos());
+        rows.push_back({sv.time(), m.pressure_jump, m.circularity, g.max_speed, g.kinetic_energy,
+                        m.phases[static_cast<std::size_t>(drop)].volume});
+      };
+      RunOptions opt{output, false, true, lc.resolved_toml};
+      Runner<D, K> runner(s, opt);
+      const RunResult rr = runner.run(measure);
+      // The jump at steady state: the mean over the outputs of the last quarter of the run.
+      double dp = 0, n = 0;
+      for (const Row& r : rows)
+        if (r.t >= 0.75 * cfg.t_end - 1e-9) { dp += r.dp; n += 1; }
+      dp /= n;
+      double u_t1 = -1;
+      for (const Row& r : rows)
+        if (std::abs(r.t - 1) < 1e-9) u_t1 = r.max_speed;
+      io::write_file_atomic(output / "droplet_series.csv", [&](std::ostream& os) {
+        os << "time,pressure_jump,pressure_jump_reference,circularity,max_speed,kinetic_energy,drop_area\n";
+        char buf[256];
+        for (const Row& r : rows) {
+          std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r.t, r.dp, dp_ref, r.circularity,
+                        r.max_speed, r.kinetic_energy, r.area);
+          os << buf;
+        }
+      });
+      io::write_file_atomic(output / "droplet_particles.csv", [&](std::ostream& os) {
+        os << "r,pressure,phase,speed\n";  // r: distance from the drop's centroid
+        const auto& f = s.fluid();
+        const auto m = summarise_interface(f, s.fluid_cells(), s.kernel(), s.box(), 2, s.kernel().support(), 0.5 * cfg.dx);
+        const Vec<D> c = m.phases[static_cast<std::size_t>(drop)].centroid;
+        char buf[160];
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          std::snprintf(buf, sizeof buf, "%.8g,%.10g,%d,%.6g\n", norm(s.box().min_image(f.x[i] - c)), f.p[i], f.phase[i],
+                        norm(f.v[i]));
+          os << buf;
+        }
+      });
+      const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "square_droplet.py";
+      const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\"";
+      if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+      else std::printf("sphase: plot written to %s\n", (output / "square_droplet.png").string().c_str());
+      const Row& last = rows.back();
+      std::printf("%s: %zu particles (dx = %.5g), Laplace jump %.6g (R = %.6g); final dp = %.6g, circularity %.5f, "
+                  "max |u| = %.4g at t = %.4g, %.4g at t = 1, kinetic energy %.4g; %.3g fluid particle-steps/s\n",
+                  case_name.c_str(), s.fluid().size(), cfg.dx, dp_ref, R, last.dp, last.circularity, last.max_speed, last.t,
+                  u_t1, last.kinetic_energy, rr.particle_steps_per_second);
+      std::vector<Check> checks{{"pressure_jump_last_quarter_mean", dp, dp_ref, dp_tolerance, true}};
+      if (D == 2) checks.push_back({"circularity_final", last.circularity, 1.0, 0.01, true});
+      return checks;
+    }
+  });
+}
+
+namespace {
+
+// Columns of a CSV file with a header line, by name.
+std::vector<std::vector<double>> read_columns(const fs::path& file, const std::vector<std::string>& names) {
+  std::ifstream in(file);
+  SPHASE_REQUIRE(in, "cannot read " << file.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = line.find(',', a);
+    if (b == std::string::npos) b = line.size();
+    header.push_back(line.substr(a, b - a));
+  }
+  std::vector<std::size_t> idx;
+  for (const auto& n : names) {
+    std::size_t k = 0;
+    while (k < header.size() && header[k] != n) ++k;
+    SPHASE_REQUIRE(k < header.size(), "no column '" << n << "' in " << file.string());
+    idx.push_back(k);
+  }
+  std::vector<std::vector<double>> cols(names.size());
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+      b = line.find(',', a);
+      if (b == std::string::npos) b = line.size();
+      v.push_back(std::atof(line.substr(a, b - a).c_str()));
+    }
+    for (std::size_t c = 0; c < idx.size(); ++c) cols[c].push_back(idx[c] < v.size() ? v[idx[c]] : NAN);
+  }
+  return cols;
+}
+
+struct Extremum { double value, time; };
+Extremum extremum(const std::vector<double>& t, const std::vector<double>& v, bool minimum, double from) {
+  Extremum e{minimum ? 1e300 : -1e300, 0};
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from && (minimum ? v[k] < e.value : v[k] > e.value)) e = {v[k], t[k]};
+  return e;
+}
+
+}  // namespace
+
+std::vector<Check> hysing_case1(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.phases.size() == 2, "the Hysing validation expects a 2-D case of two phases");
+  const std::string gas = cfg.phases[static_cast<std::size_t>(cfg.regions.back().phase)].name;  // the bubble
+  const RunResult rr = dispatch(cfg, [&]<int D, class K>() -> RunResult {
+    WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    RunOptions opt{output, false, true, lc.resolved_toml};
+    Runner<D, K> runner(s, opt);
+    return runner.run();
+  });
+  const auto ours = read_columns(output / "diagnostics.csv", {"time", "circularity", "centroid_y_" + gas, "velocity_y_" + gas});
+  const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "hysing2009_case1_moonmd_l4.txt";
+  std::ifstream in(ref_file);
+  SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
+  std::vector<double> rt, rc, ry, rv;
+  for (double t, z, c, y, v; in >> t >> z >> c >> y >> v;) { rt.push_back(t); rc.push_back(c); ry.push_back(y); rv.push_back(v); }
+  const double dt0 = 0.05;  // the circularity of the first instants is that of the lattice disc
+  const Extremum c_min = extremum(ours[0], ours[1], true, dt0), c_ref = extremum(rt, rc, true, dt0);
+  const Extremum v_max = extremum(ours[0], ours[3], false, 0), v_ref = extremum(rt, rv, false, 0);
+  const double y_end = ours[2].back(), y_ref = ry.back();
+  std::printf("%s: %zu fluid particles (dx = %.5g), %.3g fluid particle-steps/s; bubble phase '%s'\n", case_name.c_str(),
+              rr.fluid_particles, cfg.dx, rr.particle_steps_per_second, gas.c_str());
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "hysing_case1.py";
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\" " + gas;
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else std::printf("sphase: plot written to %s\n", (output / "hysing_case1.png").string().c_str());
+  return {{"min_circularity", c_min.value, c_ref.value, 0.02, true},
+          {"time_of_min_circularity", c_min.time, c_ref.time, 0.05, true},
+          {"max_rise_velocity", v_max.value, v_ref.value, 0.02, true},
+          {"time_of_max_rise_velocity", v_max.time, v_ref.time, 0.05, true},
+          {"centroid_y_at_end", y_end, y_ref, 0.02, true}};
+}
+
+}  // namespace sphase::validation
