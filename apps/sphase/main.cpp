@@ -263,6 +263,21 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
                   c.phases[k].viscosity / c.phases[k].density);
     std::printf("  walls %zu particles (%d layers); start %s\n", s.walls().size(), cases::wall_layer_count(c),
                 c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)");
+    if (c.heat.enabled) {
+      const char* buoyancy = c.heat.buoyancy == HeatConfig::Buoyancy::Boussinesq
+                                 ? (c.heat.weight ? "boussinesq" : "boussinesq without the weight")
+                                 : (c.heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? "reference_density" : "none");
+      std::printf("  heat transfer%s: buoyancy %s, T_ref = %.6g", c.heat.conduction_only ? " (conduction only)" : "", buoyancy,
+                  c.heat.reference_temperature);
+      if (c.heat.rayleigh > 0) std::printf(", Ra = %.6g, Pr = %.6g (non-dimensional)", c.heat.rayleigh, c.heat.prandtl);
+      std::printf("\n");
+      for (const auto& ph : c.phases)
+        std::printf("  phase %-12s k = %-9.4g c = %-9.4g beta = %-9.4g a = %.4g\n", ph.name.c_str(), ph.conductivity,
+                    ph.heat_capacity, ph.expansion, ph.conductivity / (ph.density * ph.heat_capacity));
+    }
+    if (c.steady_tolerance > 0)
+      std::printf("  ends at a steady state: kinetic-energy means over windows of %.4g within %.3g\n", c.steady_window,
+                  c.steady_tolerance);
     double steps = c.t_end / s.dt();
     if (c.max_steps > 0) steps = std::min(steps, static_cast<double>(c.max_steps));
     std::printf("  dt0 = %.4g (%s limit), end time %.6g: about %.3g steps%s\n", s.dt(), step_limit_name(s.step_limit()),
