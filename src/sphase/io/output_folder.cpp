@@ -137,13 +137,27 @@ void clear_run_outputs(const fs::path& dir) {
   }
 }
 
+std::vector<std::pair<int, std::string>> thermal_wall_sides(const SimulationConfig& cfg) {
+  std::vector<std::pair<int, std::string>> out;
+  const char* names[] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  for (int d = 0; d < cfg.dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      const BoundaryKind k = cfg.boundary[d][side];
+      if (k == BoundaryKind::NoSlip || k == BoundaryKind::FreeSlip) out.emplace_back(2 * d + side, names[2 * d + side]);
+    }
+  return out;
+}
+
 std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg) {
   std::vector<std::string> cols{"time", "dt", "step", "kinetic_energy", "total_mass"};
   const char* axes[] = {"x", "y", "z"};
   for (int d = 0; d < cfg.dim; ++d) cols.push_back(std::string("momentum_") + axes[d]);
   cols.push_back("max_speed");
   for (const auto& ph : cfg.phases) cols.push_back("max_density_deviation_" + ph.name);
-  if (cfg.heat.enabled) cols.push_back("total_heat");
+  if (cfg.heat.enabled) {
+    cols.push_back("total_heat");
+    for (const auto& side : thermal_wall_sides(cfg)) cols.push_back("wall_heat_" + side.second);
+  }
   if (cfg.phases.size() > 1) {  // a case with interfaces: their measures (run/runner.hpp writes them)
     std::vector<std::string> names;
     for (const auto& ph : cfg.phases) names.push_back(ph.name);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sphase/core/simulation_config.hpp"
@@ -42,6 +43,10 @@ void check_restart_folder(const std::filesystem::path& dir, const std::filesyste
 void clear_run_outputs(const std::filesystem::path& dir);
 
 /// The columns of diagnostics.csv for a case.
+/// The wall sides of a case (2 axis + 0 min / 1 max, and their names "x_min", ...), in the
+/// order of their wall_heat_<side> columns.
+std::vector<std::pair<int, std::string>> thermal_wall_sides(const SimulationConfig& cfg);
+
 std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg);
 
 /// Creates the output folder (and missing parents) and remembers what it created, so that a

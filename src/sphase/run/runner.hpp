@@ -7,6 +7,7 @@
 // diagnostic). A run restored from a checkpoint continues the series of its output folder.
 #include <omp.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "sphase/diagnostics/global_summary.hpp"
+#include "sphase/diagnostics/wall_heat_flux.hpp"
 #include "sphase/diagnostics/interface_summary.hpp"
 #include "sphase/engine/solver.hpp"
 #include "sphase/io/atomic_file.hpp"
@@ -287,7 +289,19 @@ class Runner {
     for (int d = 0; d < D; ++d) row.push_back(sum.momentum[d]);
     row.push_back(sum.max_speed);
     for (Real dev : sum.max_density_deviation) row.push_back(dev);
-    if (s_.config().heat.enabled) row.push_back(sum.heat);
+    if (s_.config().heat.enabled) {
+      row.push_back(sum.heat);
+      // Heat into the fluid through each wall side [W] (per unit depth in 2-D): minus the heat
+      // the side's wall particles take from it (diagnostics/wall_heat_flux.hpp).
+      std::vector<Real> k;
+      for (const auto& ph : s_.config().phases) k.push_back(ph.conductivity);
+      const Real h = s_.kernel().h;
+      const auto inflow = wall_heat_inflow<D>(s_.fluid(), s_.walls(), s_.fluid_cells(), s_.kernel(), k, 1e-4 * h * h);
+      std::array<double, 6> by_side{};
+      for (std::size_t w = 0; w < inflow.size(); ++w)
+        if (s_.walls().thermal_side[w] >= 0) by_side[static_cast<std::size_t>(s_.walls().thermal_side[w])] -= inflow[w];
+      for (const auto& side : io::thermal_wall_sides(s_.config())) row.push_back(by_side[static_cast<std::size_t>(side.first)]);
+    }
     if (s_.config().phases.size() > 1)
       append_interface_row(summarise_interface(s_.fluid(), s_.fluid_cells(), s_.kernel(), s_.box(),
                                                static_cast<int>(s_.config().phases.size()), s_.kernel().support(),
