@@ -239,6 +239,9 @@ class Solver {
     }
     f.set_next_id(static_cast<std::int64_t>(lattice.x.size()));
     WallSet<D>& w = s_.walls;
+    SPHASE_REQUIRE(!cfg.heat.enabled || wl.thermal_side.size() == wl.x.size(), "internal: wall particles without a thermal side");
+    for (std::size_t i = 0; cfg.heat.enabled && i < wl.x.size(); ++i)
+      SPHASE_REQUIRE(wl.thermal_side[i] >= 0 && wl.thermal_side[i] < 2 * D, "internal: wall particle " << i << " has no wall side");
     w.resize(wl.x.size());
     for (std::size_t i = 0; i < wl.x.size(); ++i) {
       w.x[i] = wl.x[i];
