@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 
+#include "sphase/cases/expression.hpp"
 #include "sphase/diagnostics/interface_contour.hpp"
 #include "sphase/diagnostics/sph_sample.hpp"
 #include "sphase/diagnostics/wall_heat_flux.hpp"
@@ -452,7 +453,13 @@ std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
     SPHASE_REQUIRE(cfg.heat.enabled && cfg.heat.walls[0][0].kind == ThermalWallConfig::Kind::Temperature &&
                        cfg.heat.walls[0][1].kind == ThermalWallConfig::Kind::Temperature,
                    "the slab validation needs fixed temperatures on x_min and x_max");
-    const double t_l = std::stod(cfg.heat.walls[0][0].temperature), t_r = std::stod(cfg.heat.walls[0][1].temperature);
+    // The analytic solution needs constant side temperatures.
+    auto constant = [](const std::string& text) {
+      const auto e = cases::Expression::parse(text, {"x", "y", "t"});
+      SPHASE_REQUIRE(e.is_constant(), "the slab validation needs constant temperatures on x_min and x_max, not '" << text << "'");
+      return e({0.0, 0.0, 0.0});
+    };
+    const double t_l = constant(cfg.heat.walls[0][0].temperature), t_r = constant(cfg.heat.walls[0][1].temperature);
     const PhaseConfig& left = cfg.phases.front();
     const PhaseConfig& right = cfg.phases.back();
     WcsphSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));

@@ -443,11 +443,8 @@ class WcsphHuAdams2006 {
     #pragma omp parallel
     {
       if (summation) {
-        density.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
-          const Real sigma = sum.template get<sum::number_density>();
-          f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
-          f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
-        });
+        density.run(ctx, density_terms,
+                    [&](std::size_t i, const auto& sum) { set_density(f, i, sum.template get<sum::number_density>()); });
       } else {
         state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) { f.vol[i] = f.mass[i] / f.rho[i]; });
       }
@@ -546,9 +543,7 @@ class WcsphHuAdams2006 {
     {
       if (summation) {
         density.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
-          const Real sigma = sum.template get<sum::number_density>();
-          f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
-          f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
+          set_density(f, i, sum.template get<sum::number_density>());
           f.p[i] = pressure_of(f, eos, i);
           if constexpr (tension)
             f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
@@ -598,6 +593,12 @@ class WcsphHuAdams2006 {
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
     if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();  // 0 for a pass not run
+  }
+
+  // ρ = m σ and V = 1/σ from the number density (eq. 14): the density pass's finish.
+  SPHASE_INLINE static void set_density(FluidSet<D>& f, std::size_t i, Real sigma) {
+    f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
+    f.vol[i] = NumberDensityHuAdams2006::volume(sigma);
   }
 
   // Pressure of particle i from its density: the phase's Tait law, with the reference density
