@@ -42,6 +42,10 @@ sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 sphase_add_validation(heat_slab 300 validation)
 sphase_add_validation(heat_slab_inhomogeneous 300 validation)
 sphase_add_validation(rayleigh_benard_onset 900 validation)
+# Steady rolls against Clever & Busse (1974): Ra = 1e4 in CI (about 60 s on one thread); with
+# Ra = 5e4 it misses its 2 % target (docs/validation.md) and is run by hand.
+sphase_add_validation(rayleigh_benard_nusselt_ra1e4 900 validation)
+sphase_add_validation(rayleigh_benard_nusselt 1800 slow)
 # The heated cavity misses some of its targets (docs/validation.md): run by hand, not in CI.
 sphase_add_validation(heated_cavity 1800 slow)
 sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)

@@ -725,6 +725,102 @@ std::vector<Check> rayleigh_benard_onset(Context& ctx, const io::LoadedCase&) {
           {"critical_rayleigh", ra_c, 1707.76, 0.03, true}};
 }
 
+// ---------------------------------------------------------------------------------------------
+// 8. Steady Rayleigh-Benard rolls: the Nusselt number of the case's layer (rigid isothermal
+// plates, periodic sideways) at Ra = 1e4 and 5e4, Pr = 0.71, against Clever & Busse (1974),
+// J. Fluid Mech. 65, 625-645, Table 1 (two-dimensional rolls, rigid plates, Pr = 0.71, wavenumber
+// 3.117): Nu = 2.661 and 4.245. The case's length 2 gives one roll pair at wavenumber pi, 0.8 %
+// above theirs (validation/rayleigh_benard_nusselt.sh also runs 3.117). First a conduction check
+// at Ra = 1000, below the onset: Nu = 1.
+// Nu of each plate from its wall heat flux (diagnostics/wall_heat_flux.hpp),
+//   Nu = Q_plate L / (k ΔT L_x),
+// and, as a cross-check, from the volume average of the convective flux,
+//   Nu_vol = 1 + <v_y T> L / (κ ΔT)   (κ = k / (ρ c); the conductive part averages to ΔT / L).
+// Each is averaged over the samples at the output times of the run's second half (the rolls are
+// steady from t = 0.3 L^2/a); steady means the plates' mean Nu of the window's two halves differ
+// by less than 1 %.
+template <int D, class K>
+std::vector<Check> rayleigh_benard_nusselt(Context& ctx, const io::LoadedCase&, int nruns) {
+  struct RunSpec { double ra, c, end, ref; };
+  const RunSpec runs[3] = {{1000, 300, 1.0, 1.0}, {1e4, 300, 2.0, 2.661}, {5e4, 700, 2.0, 4.245}};
+  std::vector<Check> checks;
+  std::vector<std::vector<double>> series[3];
+  for (int k = 0; k < nruns; ++k) {
+    Context sub = ctx;
+    sub.sets.insert(sub.sets.begin(), {"heat.nondimensional.rayleigh=" + std::to_string(runs[k].ra),
+                                       "eos.sound_speed=" + std::to_string(runs[k].c), "time.end=" + std::to_string(runs[k].end),
+                                       "output.interval=0.02"});
+    sub.output = ctx.output / ("ra" + std::to_string(int(runs[k].ra)));
+    const auto lc = load("rayleigh_benard", sub);
+    const SimulationConfig& cfg = lc.config;
+    SPHASE_REQUIRE(D == 2 && cfg.heat.enabled && cfg.phases.size() == 1 && cfg.heat.walls[1][0].temperature == "1" &&
+                       cfg.heat.walls[1][1].temperature == "0",
+                   "the Rayleigh-Benard validation needs a 2-D one-phase layer with T = 1 on y_min and T = 0 on y_max");
+    CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    fs::create_directories(sub.output);
+    const double L = cfg.domain_max[1] - cfg.domain_min[1];
+    const auto& ph = cfg.phases[0];
+    const double kappa = ph.conductivity / (ph.density * ph.heat_capacity);
+    std::vector<double> nu_hot, nu_cold, nu_vol;
+    const RunResult r = run_solver(s, sub, lc, [&](const CaseSolver<D, K>& sv) {
+      const auto& f = sv.fluid();
+      const Real h = sv.kernel().h;
+      const auto inflow = wall_heat_inflow<D>(f, sv.walls(), sv.fluid_cells(), sv.kernel(), {ph.conductivity}, 1e-4 * h * h);
+      const auto hot = wall_nusselt<D>(sv.walls(), inflow, 2, 0, cfg.domain_min[0], cfg.domain_max[0], cfg.dx, L, ph.conductivity, 1.0);
+      const auto cold = wall_nusselt<D>(sv.walls(), inflow, 3, 0, cfg.domain_min[0], cfg.domain_max[0], cfg.dx, L, ph.conductivity, 1.0);
+      double vt = 0, vol = 0;
+      for (std::size_t i = 0; i < f.size(); ++i) { vt += f.vol[i] * f.v[i][1] * f.T[i]; vol += f.vol[i]; }
+      const double nv = 1 + vt / vol * L / kappa;
+      series[k].push_back({sv.time(), 0.5 * (cold.mean - hot.mean), nv});
+      if (sv.time() >= 0.5 * runs[k].end - 1e-9) { nu_hot.push_back(-hot.mean); nu_cold.push_back(cold.mean); nu_vol.push_back(nv); }
+    });
+    const auto mean = [](const std::vector<double>& v) { double a = 0; for (double x : v) a += x; return v.empty() ? NAN : a / double(v.size()); };
+    // Steadiness: the plates' mean Nu over the first and the second half of the window.
+    std::vector<double> m1, m2;
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < nu_hot.size(); ++i) {
+      const double m = 0.5 * (nu_hot[i] + nu_cold[i]);
+      (2 * i < nu_hot.size() ? m1 : m2).push_back(m);
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+    }
+    const double nu = 0.5 * (mean(nu_hot) + mean(nu_cold));
+    const double drift = std::abs(mean(m2) - mean(m1)) / nu;
+    std::printf("%s: Ra = %g: Nu hot plate %.4f, cold plate %.4f, mean %.4f over t in [%g, %g] (%zu samples; drift between its "
+                "halves %.2g %%, samples within %.2g %%), volume average %.4f; reference %.4f (%s); %ld steps, %.3g s, %.3g fluid "
+                "particle-steps/s\n",
+                ctx.name.c_str(), runs[k].ra, mean(nu_hot), mean(nu_cold), nu, 0.5 * runs[k].end, runs[k].end, nu_hot.size(),
+                100 * drift, 100 * (hi - lo) / nu, mean(nu_vol), runs[k].ref, k == 0 ? "conduction" : "Clever & Busse 1974, Table 1",
+                r.steps, r.wall_seconds, r.particle_steps_per_second);
+    std::fflush(stdout);
+    const std::string tag = "ra" + std::to_string(int(runs[k].ra));
+    if (k == 0) {
+      checks.push_back({"nu_conduction_" + tag, nu, 1.0, 0.01, true});
+    } else {
+      checks.push_back({"nu_plates_" + tag, nu, runs[k].ref, 0.02, true});
+      checks.push_back({"nu_volume_average_" + tag, mean(nu_vol), runs[k].ref, 0.03, true});
+      checks.push_back({"nu_drift_" + tag, drift, 0.0, 0.01, false});
+    }
+  }
+  std::vector<std::vector<double>> rows, ref;
+  std::size_t n = 0;
+  for (const auto& sr : series) n = std::max(n, sr.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> row{NAN};
+    for (const auto& sr : series) {
+      if (i < sr.size()) { row[0] = sr[i][0]; row.push_back(sr[i][1]); row.push_back(sr[i][2]); }
+      else { row.push_back(NAN); row.push_back(NAN); }
+    }
+    rows.push_back(row);
+  }
+  write_csv(ctx.output / "series.csv", "t,nu_plates_ra1000,nu_volume_ra1000,nu_plates_ra10000,nu_volume_ra10000,nu_plates_ra50000,nu_volume_ra50000", rows);
+  for (double t : {0.0, 2.0}) ref.push_back({t, 1.0, 1.0, 2.661, 2.661, 4.245, 4.245});
+  write_csv(ctx.output / "series_reference.csv", "t,nu_plates_ra1000,nu_volume_ra1000,nu_plates_ra10000,nu_volume_ra10000,nu_plates_ra50000,nu_volume_ra50000", ref);
+  write_meta(ctx.output, "series", {{"title", "Rayleigh-Benard, Pr = 0.71: Nu against Clever & Busse (1974)"}, {"xlabel", "t (L^2/a)"}});
+  plot("timeseries", ctx.output);
+  return checks;
+}
+
 template <class F>
 Body dispatch_case(std::string case_name, F f) {
   return [case_name, f](Context& ctx) {
@@ -767,6 +863,16 @@ const std::vector<Validation>& registry() {
        })},
       {"rayleigh_benard_onset", "onset of Rayleigh-Benard convection: growth/decay at Ra = 1500 and 1900, critical Ra vs 1707.76",
        dispatch_case("rayleigh_benard", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_benard_onset<D, K>(c, lc); })},
+      {"rayleigh_benard_nusselt", "steady Rayleigh-Benard rolls at Ra = 1e4 and 5e4, Pr = 0.71: Nu within 2 % of Clever & Busse (1974); conduction Nu = 1 at Ra = 1000",
+       dispatch_case("rayleigh_benard", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return rayleigh_benard_nusselt<D, K>(c, lc, 3);
+         else { throw Error("the Rayleigh-Benard validation is 2-D"); return std::vector<Check>{}; }
+       })},
+      {"rayleigh_benard_nusselt_ra1e4", "the Rayleigh-Benard Nusselt validation at Ra = 1000 (conduction) and 1e4 only",
+       dispatch_case("rayleigh_benard", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return rayleigh_benard_nusselt<D, K>(c, lc, 2);
+         else { throw Error("the Rayleigh-Benard validation is 2-D"); return std::vector<Check>{}; }
+       })},
       {"square_droplet", "square-to-circle droplet (CSF surface tension), density ratio 1: pressure jump within 1 % of sigma/R",
        [](Context& c) { return square_droplet("square_droplet", c.output, c.sets, 0.01); }},
       {"square_droplet_ratio1000", "square-to-circle droplet at density ratio 1000 (settled by damping to t = 6): pressure jump within 2 % of sigma/R",
