@@ -52,6 +52,8 @@ sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)
 # Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
 sphase_add_validation(square_droplet 300 validation)
 sphase_add_validation(square_droplet_ratio1000 600 validation)
+# The 3-D Laplace check: the cube-to-sphere droplet at 20^3 (about 60 s on one thread), same 3 % target as at 30^3.
+sphase_add_validation_with(cube_to_sphere_20 cube_to_sphere 900 validation --set particles.resolution=20)
 
 # Every built-in case runs a few steps.
 file(GLOB SPHASE_BUILTIN_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)

@@ -80,9 +80,11 @@ std::vector<Check> square_droplet(const std::string& case_name, const fs::path& 
       if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
       else std::printf("sphase: plot written to %s\n", (output / "square_droplet.png").string().c_str());
       const Row& last = rows.back();
-      std::printf("%s: %zu particles (dx = %.5g), Laplace jump %.6g (R = %.6g); final dp = %.6g, circularity %.5f, "
+      char shape[48] = "";
+      if (D == 2) std::snprintf(shape, sizeof shape, ", circularity %.5f", last.circularity);
+      std::printf("%s: %zu particles (dx = %.5g), Laplace jump %.6g (R = %.6g); final dp = %.6g%s, "
                   "max |u| = %.4g at t = %.4g, %.4g at t = 1, kinetic energy %.4g; %.3g fluid particle-steps/s\n",
-                  case_name.c_str(), s.fluid().size(), cfg.dx, dp_ref, R, last.dp, last.circularity, last.max_speed, last.t,
+                  case_name.c_str(), s.fluid().size(), cfg.dx, dp_ref, R, last.dp, shape, last.max_speed, last.t,
                   u_t1, last.kinetic_energy, rr.particle_steps_per_second);
       std::vector<Check> checks{{"pressure_jump_last_quarter_mean", dp, dp_ref, dp_tolerance, true}};
       if (D == 2) checks.push_back({"circularity_final", last.circularity, 1.0, 0.01, true});
