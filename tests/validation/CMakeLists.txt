@@ -42,7 +42,7 @@ sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 sphase_add_validation(heat_slab 300 validation)
 sphase_add_validation(heat_slab_inhomogeneous 300 validation)
 sphase_add_validation(rayleigh_benard_onset 900 validation)
-# Steady rolls against Clever & Busse (1974): Ra = 1e4 in CI (about 60 s on one thread); with
+# Steady rolls against Clever & Busse (1974): Ra = 1e4 in CI (about 40 s on one thread); with
 # Ra = 5e4 it misses its 2 % target (docs/validation.md) and is run by hand.
 sphase_add_validation(rayleigh_benard_nusselt_ra1e4 900 validation)
 sphase_add_validation(rayleigh_benard_nusselt 1800 slow)
@@ -52,7 +52,7 @@ sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)
 # Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
 sphase_add_validation(square_droplet 300 validation)
 sphase_add_validation(square_droplet_ratio1000 600 validation)
-# The 3-D Laplace check: the cube-to-sphere droplet at 20^3 (about 60 s on one thread), same 3 % target as at 30^3.
+# The 3-D Laplace check: the cube-to-sphere droplet at 20^3 (about 30 s on one thread), same 3 % target as at 30^3.
 sphase_add_validation_with(cube_to_sphere_20 cube_to_sphere 900 validation --set particles.resolution=20)
 
 # Every built-in case runs a few steps.

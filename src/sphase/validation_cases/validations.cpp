@@ -207,23 +207,23 @@ std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_
 // sqrt(g H), and the Poisson solves' iterations. Rows within 3h of the top are compared too
 // (a closed tank has no surface), the bottom rows included.
 template <int D, class K>
-std::vector<Check> hydrostatic_schemes(Context& ctx, const io::LoadedCase& lc) {
-  struct Variant { const char* name; SchemeKind kind; bool correction; };
-  const Variant variants[] = {{"wcsph", SchemeKind::WcsphHuAdams2006, false},
-                              {"isph_pps", SchemeKind::ProjectionPps, false},
-                              {"isph_pps_dc", SchemeKind::ProjectionPps, true},
-                              {"isph_gps", SchemeKind::ProjectionGps, false},
-                              {"isph_gps_dc", SchemeKind::ProjectionGps, true}};
+std::vector<Check> hydrostatic_schemes(Context& ctx, const io::LoadedCase&) {
+  struct Variant { const char* name; const char* scheme; const char* correction; };
+  const Variant variants[] = {{"wcsph", "wcsph", nullptr},
+                              {"isph_pps", "isph_pps", "false"},
+                              {"isph_pps_dc", "isph_pps", "true"},
+                              {"isph_gps", "isph_gps", "false"},
+                              {"isph_gps_dc", "isph_gps", "true"}};
   std::vector<Check> checks;
   std::vector<std::vector<double>> table;
   for (std::size_t v = 0; v < std::size(variants); ++v) {
-    SimulationConfig cfg = lc.config;
-    cfg.scheme = variants[v].kind;
-    cfg.projection.density_correction = variants[v].correction;
-    // The scheme's own default body-force factor (io/case_config.cpp), as a case file naming
-    // the scheme would get it.
-    if (cfg.projection_scheme() && cfg.force_factor == 0.25) cfg.force_factor = 0.1;
+    // Each variant is the case loaded with its [scheme] keys set, so that it gets the scheme's
+    // own defaults (io/case_config.cpp) and its checkpoints name the scheme that wrote them.
     Context sub{ctx.name, ctx.output / variants[v].name, ctx.sets};
+    sub.sets.push_back(std::string("scheme.name=") + variants[v].scheme);
+    if (variants[v].correction) sub.sets.push_back(std::string("scheme.density_correction=") + variants[v].correction);
+    const auto lc = load("hydrostatic_tank", sub);
+    const SimulationConfig& cfg = lc.config;
     fs::create_directories(sub.output);
     CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
     const int up = D - 1;
@@ -813,9 +813,17 @@ std::vector<Check> rayleigh_benard_nusselt(Context& ctx, const io::LoadedCase&, 
     }
     rows.push_back(row);
   }
-  write_csv(ctx.output / "series.csv", "t,nu_plates_ra1000,nu_volume_ra1000,nu_plates_ra10000,nu_volume_ra10000,nu_plates_ra50000,nu_volume_ra50000", rows);
-  for (double t : {0.0, 2.0}) ref.push_back({t, 1.0, 1.0, 2.661, 2.661, 4.245, 4.245});
-  write_csv(ctx.output / "series_reference.csv", "t,nu_plates_ra1000,nu_volume_ra1000,nu_plates_ra10000,nu_volume_ra10000,nu_plates_ra50000,nu_volume_ra50000", ref);
+  std::string header = "t";
+  for (const auto& run : runs) {
+    const std::string ra = std::to_string(int(run.ra));
+    header += ",nu_plates_ra" + ra + ",nu_volume_ra" + ra;
+  }
+  write_csv(ctx.output / "series.csv", header, rows);
+  for (double t : {0.0, 2.0}) {
+    ref.push_back({t});
+    for (const auto& run : runs) { ref.back().push_back(run.ref); ref.back().push_back(run.ref); }
+  }
+  write_csv(ctx.output / "series_reference.csv", header, ref);
   write_meta(ctx.output, "series", {{"title", "Rayleigh-Benard, Pr = 0.71: Nu against Clever & Busse (1974)"}, {"xlabel", "t (L^2/a)"}});
   plot("timeseries", ctx.output);
   return checks;
