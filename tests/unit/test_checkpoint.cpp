@@ -92,9 +92,15 @@ std::string joined(const std::vector<std::string>& v) {
 
 // N steps uninterrupted against N/2 steps, checkpoint file, restore into a new solver, N/2 steps.
 template <int D>
-void expect_restart_is_bit_identical(DensityMethod density, int n_steps) {
+void expect_restart_is_bit_identical(DensityMethod density, int n_steps, bool shifting = false) {
   const ScratchDir dir;
-  const SimulationConfig c = two_phase_box<D>(density);
+  SimulationConfig c = two_phase_box<D>(density);
+  if (shifting) {  // one phase (shifting is for single-phase cases)
+    c.phases.resize(1);
+    c.reference_phase = 0;
+    c.regions.resize(1);
+    c.shifting = ShiftingKind::Fickian;
+  }
   auto a = moving_solver<D>(c);
   for (int k = 0; k < n_steps; ++k) a->step();
 
@@ -195,6 +201,7 @@ TEST(Checkpoint, EveryFieldAndScalarRoundTripsExactly) {
 
 TEST(Checkpoint, RestartIsBitIdentical2DSummation) { expect_restart_is_bit_identical<2>(DensityMethod::Summation, 80); }
 TEST(Checkpoint, RestartIsBitIdentical2DContinuity) { expect_restart_is_bit_identical<2>(DensityMethod::Continuity, 80); }
+TEST(Checkpoint, RestartIsBitIdentical2DShifting) { expect_restart_is_bit_identical<2>(DensityMethod::Summation, 80, true); }
 TEST(Checkpoint, RestartIsBitIdentical3DContinuity) { expect_restart_is_bit_identical<3>(DensityMethod::Continuity, 40); }
 
 namespace {

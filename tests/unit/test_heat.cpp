@@ -57,16 +57,22 @@ TEST(ConductionClearyMonaghan1999, TwoParticlesOfTwoMaterialsByHand) {
   CaseSolver<2, WendlandC2<2>> s(c, fl, {});
   const auto& f = s.fluid();
   const int a = f.id[0] == 0 ? 0 : 1, b = 1 - a;
+  // Volumes: 1/sigma times the lattice normalisation s0 = sum over the lattice of W dx^2.
+  double s0 = 0;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) s0 += w2(dx * std::hypot(i, j), h) * dx * dx;
+  EXPECT_NEAR(s0, 1.0051, 5e-5);  // Wendland C2 at h = 1.5 dx
+  EXPECT_NEAR(lattice_kernel_sum<2>(WendlandC2<2>(h), dx), s0, 1e-14);
   const double sigma = w2(0, h) + w2(r, h), V = 1 / sigma;
   const double eta2 = 1e-4 * h * h;
   const double kbar = 2 * 2.0 * 6.0 / (2.0 + 6.0);  // 3
-  // m_a c_a dT_a/dt = 2 kbar V_a V_b (T_a - T_b) r dW/dr / (r^2 + eta^2)   (eq. 19 times m_a c_a)
-  const double q_a = 2 * kbar * V * V * (1.0 - 0.25) * r * dw2(r, h) / (r * r + eta2);
+  // m_a c_a dT_a/dt = 2 kbar (s0 V_a)(s0 V_b) (T_a - T_b) r dW/dr / (r^2 + eta^2)   (eq. 19 times m_a c_a)
+  const double q_a = 2 * kbar * (s0 * V) * (s0 * V) * (1.0 - 0.25) * r * dw2(r, h) / (r * r + eta2);
   EXPECT_LT(q_a, 0);  // the hotter particle loses heat
   EXPECT_NEAR(f.mass[a] * f.dHdt[a], q_a, 1e-12 * std::abs(q_a));
   EXPECT_NEAR(f.mass[b] * f.dHdt[b], -q_a, 1e-12 * std::abs(q_a));
   // In the paper's form: dT_a/dt = 4/(rho_a c_a) k_a k_b/(k_a + k_b) T_ab r dW/dr/(r^2+eta^2) V_b.
-  const double dTdt_a = 4 / (f.rho[a] * 3.0) * (2.0 * 6.0 / 8.0) * 0.75 * r * dw2(r, h) / (r * r + eta2) * V;
+  const double dTdt_a = 4 / (f.rho[a] * 3.0) * (2.0 * 6.0 / 8.0) * 0.75 * r * dw2(r, h) / (r * r + eta2) * V * s0 * s0;
   EXPECT_NEAR(f.dHdt[a] / 3.0, dTdt_a, 1e-12 * std::abs(dTdt_a));
   // One step: H = c T kicked, T = H / c.
   const double dt = s.dt();
@@ -104,7 +110,8 @@ TEST(ConductionClearyMonaghan1999, FixedTemperatureWallPairByHand) {
   // The wall particle's mirror image in the wall x = 0 is the fluid particle itself, so its
   // temperature is the odd continuation 2 T_s - T_fluid = 2 * 2 - 0.5.
   EXPECT_DOUBLE_EQ(s.walls().T[0], 3.5);
-  const double q = 2 * 2.0 * V * Vw * (0.5 - 3.5) * r * dw2(r, h) / (r * r + eta2);
+  const double s0 = sigma_lattice * dx * dx;  // the conduction term's lattice normalisation of V
+  const double q = 2 * 2.0 * (s0 * V) * (s0 * Vw) * (0.5 - 3.5) * r * dw2(r, h) / (r * r + eta2);
   EXPECT_GT(q, 0);  // the hot wall heats the particle
   EXPECT_NEAR(f.mass[0] * f.dHdt[0], q, 1e-12 * q);
 }

@@ -85,6 +85,9 @@ struct SurfaceTensionConfig {
   Real coefficient = 0;          // σ [N/m]
 };
 
+/// Particle shifting: none, or Fickian (physics/shifting/particle_shifting_lind2012.hpp).
+enum class ShiftingKind { None, Fickian };
+
 struct SimulationConfig {
   std::string name = "case";
   int dim = 2;
@@ -99,6 +102,8 @@ struct SimulationConfig {
   SchemeKind scheme = SchemeKind::WcsphHuAdams2006;
   ProjectionConfig projection;
   bool projection_scheme() const { return scheme != SchemeKind::WcsphHuAdams2006; }
+  ShiftingKind shifting = ShiftingKind::None;  // particle shifting (Lind et al. 2012)
+  Real shifting_coefficient = 2;  // A of D = A h U Δt [-]
   Real neighbor_skin = 0.15;  // Verlet-list skin as a fraction of the kernel support [-]
 
   std::vector<PhaseConfig> phases;

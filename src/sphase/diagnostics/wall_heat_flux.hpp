@@ -18,10 +18,11 @@
 
 namespace sphase {
 
-/// Heat into each wall particle from the fluid [W]; k per phase [W/(m K)], eta2 = (0.01 h)².
+/// Heat into each wall particle from the fluid [W]; k per phase [W/(m K)], eta2 = (0.01 h)²,
+/// volume_scale2 the conduction term's s0² (lattice_kernel_sum of the kernel at the spacing, squared).
 template <int D, class Kernel>
 std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, const CellList<D>& fluid_cells,
-                                   const Kernel& kernel, const std::vector<Real>& k, Real eta2) {
+                                   const Kernel& kernel, const std::vector<Real>& k, Real eta2, Real volume_scale2) {
   std::vector<Real> q(w.size(), 0);
   #pragma omp parallel for schedule(static)
   for (std::size_t kw = 0; kw < w.size(); ++kw) {
@@ -33,7 +34,7 @@ std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, co
       const Real ka = k[static_cast<std::size_t>(f.phase[a])];
       const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
                         2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
-      sum -= q_aw;
+      sum -= volume_scale2 * q_aw;
     });
     q[kw] = sum;
   }

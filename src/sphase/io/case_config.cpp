@@ -506,6 +506,16 @@ SimulationConfig read_case(CaseDocument& doc) {
   const std::string pterm = part.choice("pressure_term", {"hu_adams2006", "density_weighted"}, std::string("hu_adams2006"));
   c.pressure_term = pterm == "hu_adams2006" ? PressureTerm::HuAdams2006 : PressureTerm::DensityWeighted;
   c.neighbor_skin = part.real("neighbor_skin", 0.15, Range::between(0.0, 1.0));
+  const std::string shifting = part.choice("shifting", {"none", "fickian"}, std::string("none"));
+  c.shifting = shifting == "fickian" ? ShiftingKind::Fickian : ShiftingKind::None;
+  if (c.shifting == ShiftingKind::Fickian) {
+    c.shifting_coefficient = part.real("shifting_coefficient", 2.0, {0.0, 100.0, true, false});
+    if (c.density != DensityMethod::Summation)
+      part.fail("shifting", "particle shifting needs the number-density summation (density = \"summation\"): the continuity "
+                            "form would carry the density of the unshifted position");
+  } else if (part.has("shifting_coefficient")) {
+    part.fail("shifting_coefficient", "is used only with shifting = \"fickian\"");
+  }
 
   // Scheme: weakly compressible (default) or a projection.
   if (auto sch = root.optional_table("scheme")) {
@@ -632,6 +642,23 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
+
+  if (c.shifting == ShiftingKind::Fickian) {
+    if (c.projection_scheme())
+      part.fail("shifting", "particle shifting is a part of the weakly compressible scheme (scheme.name = \"wcsph\"); the "
+                            "projection schemes have their own position correction (scheme.density_correction)");
+    if (c.heat.enabled && c.heat.conduction_only)
+      part.fail("shifting", "a conduction-only case (heat.conduction_only = true) keeps its particles still: remove the key");
+    if (c.phases.size() > 1)
+      part.fail("shifting", "particle shifting is supported for single-phase cases: across an interface it would mix the "
+                            "phases (the case defines " + std::to_string(c.phases.size()) + " phases)");
+    for (int d = 0; d < c.dim; ++d)
+      for (int side = 0; side < 2; ++side)
+        if (c.boundary[d][side] == BoundaryKind::Open)
+          part.fail("shifting", std::string("domain.boundary.") + axis_name(d) + (side ? "_max" : "_min") +
+                                    " is open, which makes a free surface; particle shifting would push the particles "
+                                    "out through it (a free surface is not supported with shifting yet)");
+  }
 
   // Regions.
   const auto lattice = lattice_size(c, part, has_spacing);

@@ -135,4 +135,21 @@ struct CubicSpline {
   }
 };
 
+/// Σ_b W(|r_b|) dx^D over the points r_b of a square (cubic) lattice of spacing dx, the point
+/// itself included: the number density σ dx^D of a particle of a uniform lattice. It is 1 in
+/// the continuum limit and 1.0051 for the Wendland C2 kernel at h = 1.5 dx, so that V = 1/σ
+/// under-estimates the lattice volume dx^D by 0.5 % there.
+template <int D, class Kernel>
+Real lattice_kernel_sum(const Kernel& kernel, Real dx) {
+  const int n = static_cast<int>(std::ceil(kernel.support() / dx));
+  Real sum = 0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = (D == 3 ? -n : 0); k <= (D == 3 ? n : 0); ++k) {
+        const Real r = dx * std::sqrt(static_cast<Real>(i * i + j * j + k * k));
+        sum += kernel.value(r);
+      }
+  return sum * std::pow(dx, D);
+}
+
 }  // namespace sphase

@@ -296,7 +296,8 @@ class Runner {
       std::vector<Real> k;
       for (const auto& ph : s_.config().phases) k.push_back(ph.conductivity);
       const Real h = s_.kernel().h;
-      const auto inflow = wall_heat_inflow<D>(s_.fluid(), s_.walls(), s_.fluid_cells(), s_.kernel(), k, 1e-4 * h * h);
+      const auto inflow = wall_heat_inflow<D>(s_.fluid(), s_.walls(), s_.fluid_cells(), s_.kernel(), k, 1e-4 * h * h,
+                                                ConductionClearyMonaghan1999::volume_scale2<D>(s_.kernel(), s_.config().dx));
       std::array<double, 6> by_side{};
       for (std::size_t w = 0; w < inflow.size(); ++w)
         if (s_.walls().thermal_side[w] >= 0) by_side[static_cast<std::size_t>(s_.walls().thermal_side[w])] -= inflow[w];

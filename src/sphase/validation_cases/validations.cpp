@@ -597,6 +597,67 @@ std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// 5b. Vertical slot: fluid between a hot wall x = 0 and a cold wall x = L, periodic vertically,
+// Boussinesq buoyancy about the mean temperature. Below the onset of its instability the steady
+// state is conduction, T = T_h − ΔT x/L, with the exact parallel flow of the buoyancy–viscous
+// balance ν v'' = −g β (T − T_ref):
+//   v(x) = g β ΔT L² / (12 ν) ξ (1 − ξ)(1 − 2ξ),  ξ = x/L
+// (max 0.0962 g β ΔT L²/(12 ν) at ξ = 0.211). It checks the buoyancy, viscous and no-slip
+// terms together on a flow that shears the particles without end.
+template <int D, class K>
+std::vector<Check> vertical_slot(Context& ctx, const io::LoadedCase& lc) {
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(D == 2 && cfg.heat.enabled && cfg.phases.size() == 1 && cfg.heat.walls[0][0].temperature == "1" &&
+                     cfg.heat.walls[0][1].temperature == "0" && cfg.heat.reference_temperature == 0.5 &&
+                     cfg.boundary[1][0] == BoundaryKind::Periodic && cfg.gravity.size() == 2 && cfg.gravity[0] == 0,
+                 "the slot validation needs a 2-D one-phase case, T = 1 on x_min and 0 on x_max, reference temperature 0.5, "
+                 "periodic along y and gravity along y");
+  const double L = cfg.domain_max[0] - cfg.domain_min[0];
+  const auto& ph = cfg.phases[0];
+  const double nu = ph.viscosity / ph.density;
+  const double scale = -cfg.gravity[1] * ph.expansion * 1.0 * L * L / (12 * nu);  // ΔT = 1
+  auto exact = [&](double x) {
+    const double xi = (x - cfg.domain_min[0]) / L;
+    return scale * xi * (1 - xi) * (1 - 2 * xi);
+  };
+  const double vmax = scale * 0.0962250448649376;  // max of ξ(1−ξ)(1−2ξ) = √3/18
+  CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+  const RunResult r = run_solver(s, ctx, lc);
+  const auto& f = s.fluid();
+  const int nb = static_cast<int>(std::lround(L / cfg.dx));
+  const auto rows = binned<D>(f, 0, cfg.domain_min[0], cfg.dx, nb, [](std::size_t) { return true; },
+                              [&](std::size_t i) { return f.v[i][1]; });
+  double worst = 0, num = 0, den = 0;
+  for (const auto& [x, v] : rows) {
+    worst = std::max(worst, std::abs(v - exact(x)) / vmax);
+    num += v * exact(x);
+    den += exact(x) * exact(x);
+  }
+  const double amplitude = num / den;  // least-squares ratio of the profile to the exact one
+  // Temperature: least-squares slope over the particles; transverse speed (the particles' noise).
+  double sx = 0, st = 0, sxx = 0, sxt = 0, u2 = 0;
+  const double n = static_cast<double>(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    sx += f.x[i][0]; st += f.T[i]; sxx += f.x[i][0] * f.x[i][0]; sxt += f.x[i][0] * f.T[i];
+    u2 += f.v[i][0] * f.v[i][0];
+  }
+  const double slope = (n * sxt - sx * st) / (n * sxx - sx * sx) * L;  // per ΔT/L
+  io::write_file_atomic(ctx.output / "profile.csv", [&](std::ostream& os) {
+    os << "coord,measured,reference,label\n";
+    for (const auto& [x, v] : rows) os << x << ',' << v << ',' << exact(x) << ",t=" << s.time() << '\n';
+  });
+  write_meta(ctx.output, "profile", {{"title", cfg.name + ": vertical velocity across the slot"}, {"xlabel", "x"}, {"ylabel", "v"}});
+  plot("profile", ctx.output);
+  std::printf("%s: t = %.4g after %ld steps, %.3g s, %.3g fluid particle-steps/s: v amplitude %.4f of the exact profile "
+              "(max %.4g), largest bin error %.3f %% of v_max; temperature slope %.4f (exact -1); rms transverse speed "
+              "%.3g (%.2f %% of v_max)\n",
+              ctx.name.c_str(), s.time(), r.steps, r.wall_seconds, r.particle_steps_per_second, amplitude, vmax, 100 * worst,
+              slope, std::sqrt(u2 / n), 100 * std::sqrt(u2 / n) / vmax);
+  return {{"velocity_amplitude", amplitude, 1.0, 0.02, false},
+          {"max_profile_error_over_vmax", worst, 0.0, 0.03, false},
+          {"temperature_slope", -slope, 1.0, 0.01, false}};
+}
+
 // 6. Differentially heated square cavity (paper eqs. 37-41, Figs. 7-8), hot wall x = 0 (T* = 1),
 // cold wall x = 1 (T* = 0), adiabatic top and bottom, run to its steady state. Against de Vahl
 // Davis (1983) at Ra = 1e5, Pr = 0.71 (REFERENCES.md): mean Nu 4.519, Nu max 7.717 at y = 0.081
@@ -619,7 +680,8 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
   std::vector<Real> k;
   for (const auto& ph : cfg.phases) k.push_back(ph.conductivity);
   const Real h = s.kernel().h;
-  const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h);
+  const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h,
+                                          ConductionClearyMonaghan1999::volume_scale2<D>(s.kernel(), cfg.dx));
   const Real L = cfg.domain_max[1] - cfg.domain_min[1];
   const auto cold = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
   const auto hot = wall_nusselt<D>(w, inflow, 0, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
@@ -765,7 +827,8 @@ std::vector<Check> rayleigh_benard_nusselt(Context& ctx, const io::LoadedCase&, 
     const RunResult r = run_solver(s, sub, lc, [&](const CaseSolver<D, K>& sv) {
       const auto& f = sv.fluid();
       const Real h = sv.kernel().h;
-      const auto inflow = wall_heat_inflow<D>(f, sv.walls(), sv.fluid_cells(), sv.kernel(), {ph.conductivity}, 1e-4 * h * h);
+      const auto inflow = wall_heat_inflow<D>(f, sv.walls(), sv.fluid_cells(), sv.kernel(), {ph.conductivity}, 1e-4 * h * h,
+                                            ConductionClearyMonaghan1999::volume_scale2<D>(sv.kernel(), cfg.dx));
       const auto hot = wall_nusselt<D>(sv.walls(), inflow, 2, 0, cfg.domain_min[0], cfg.domain_max[0], cfg.dx, L, ph.conductivity, 1.0);
       const auto cold = wall_nusselt<D>(sv.walls(), inflow, 3, 0, cfg.domain_min[0], cfg.domain_max[0], cfg.dx, L, ph.conductivity, 1.0);
       double vt = 0, vol = 0;
@@ -863,6 +926,11 @@ const std::vector<Validation>& registry() {
        dispatch_case("heated_cavity", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
          if constexpr (D == 2) return heated_cavity<D, K>(c, lc);
          else { throw Error("the heated cavity validation is 2-D"); return std::vector<Check>{}; }
+       })},
+      {"vertical_slot", "natural convection in a vertical slot, Ra = 1e3, Pr = 0.71: the exact cubic velocity profile within 2 %, the conduction profile within 1 %",
+       dispatch_case("vertical_slot", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return vertical_slot<D, K>(c, lc);
+         else { throw Error("the slot validation is 2-D"); return std::vector<Check>{}; }
        })},
       {"heated_cavity_non_boussinesq", "the heated cavity with the non-Boussinesq reference-density form (Szewc et al. 2011)",
        dispatch_case("heated_cavity_non_boussinesq", []<int D, class K>(Context& c, const io::LoadedCase& lc) {

@@ -8,14 +8,16 @@
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
 //   forces    pressure (eq. 15, or density-weighted), viscous (eq. 16) [, sharpness (eq. 29 or 30)]
 //             [, surface tension: CSF (eq. 28) or the capillary stress of Hu & Adams 2006]
-//             [, heat conduction (eq. 19)] over the kept pairs → a = F/m + g (− settling
-//             damping) [× Boussinesq factor], dH/dt = Q/m
+//             [, heat conduction (eq. 19)] [, particle shifting's gradients (Lind et al. 2012)]
+//             over the kept pairs → a = F/m + g (− settling damping) [× Boussinesq factor],
+//             dH/dt = Q/m
 // With heat transfer the specific enthalpy H is kicked with the velocity (T = H/c); the
 // non-Boussinesq form (Szewc et al. 2011) enters the equation of state instead of the body
 // force. A conduction-only case (solids) keeps the particles still and runs the density, wall
 // and conduction passes only.
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
-// order), adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
+// order) [; with shifting the drift adds the shift δr = −A h U Δt ∇C and carries u and H
+// along with it], adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
 // choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
 // compiled passes once per evaluation;
 // the loops never branch on them.
@@ -43,6 +45,7 @@
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
 #include "sphase/physics/sharpness/interface_sharpness_grenier2009.hpp"
+#include "sphase/physics/shifting/particle_shifting_lind2012.hpp"
 #include "sphase/physics/sharpness/no_penetration_das_das2009.hpp"
 #include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
 #include "sphase/physics/surface_tension/csf_morris2000.hpp"
@@ -60,6 +63,8 @@ struct StepScan {
 template <int D, class Kernel>
 class WcsphHuAdams2006 {
  public:
+  /// Largest shift per step, as a fraction of h (a safety limit; typical shifts are ~1e-3 h).
+  static constexpr Real kShiftCap = 0.05;
   using VecD = Vec<D>;
   using System = ParticleSystem<D, Kernel>;
 
@@ -78,6 +83,8 @@ class WcsphHuAdams2006 {
   using Curvature = CsfMorris2000::CurvatureTerm<D>;
   using SurfaceTension = CsfMorris2000::ForceTerm<D>;
   using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
+  using Shifting = ParticleShiftingLind2012::Term<D, false>;
+  using ShiftingHeat = ParticleShiftingLind2012::Term<D, true>;
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -101,6 +108,7 @@ class WcsphHuAdams2006 {
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
     if (cfg.heat.enabled) m |= FieldList<fluid_field::T, fluid_field::H, fluid_field::dHdt>::mask;
     if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
+    if (cfg.shifting == ShiftingKind::Fickian) m |= FieldList<fluid_field::shift, fluid_field::shift_dv, fluid_field::shift_dH>::mask;
     return m;
   }
   /// Wall fields: all, less the thermal ones without heat transfer.
@@ -170,6 +178,7 @@ class WcsphHuAdams2006 {
       for (const auto& ph : cfg.phases) {
         k_.push_back(ph.conductivity);
         inv_c_.push_back(1 / ph.heat_capacity);
+        heat_capacity_.push_back(ph.heat_capacity);
         beta_boussinesq_.push_back(heat.buoyancy == HeatConfig::Buoyancy::Boussinesq ? ph.expansion : 0);
         beta_reference_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? ph.expansion : 0);
         if (ph.conductivity > 0) diffusion_time_ = std::min(diffusion_time_, ph.density * ph.heat_capacity / ph.conductivity);
@@ -177,6 +186,7 @@ class WcsphHuAdams2006 {
       for (Real ka : k_)
         for (Real kb : k_) k_pair_.push_back(ConductionClearyMonaghan1999::pair_conductivity(ka, kb));
       weight_ = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq && !heat.weight ? 0 : 1;
+      volume_scale2_ = ConductionClearyMonaghan1999::volume_scale2<D>(kernel, cfg.dx);
       reference_density_ = heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity;
       t_ref_ = heat.reference_temperature;
       const std::vector<std::string> vars = D == 2 ? std::vector<std::string>{"x", "y", "t"}
@@ -241,7 +251,18 @@ class WcsphHuAdams2006 {
     }
     const bool tension = cfg.has_surface_tension();
     const bool stress = cfg.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006;
+    // Shifting: single-phase cases only (io/case_config.cpp), so only after the plain
+    // pressure and viscous terms over the kept pairs.
+    const bool shift = cfg.shifting == ShiftingKind::Fickian;
     auto with_heat = [&]<Pairs Src, class... T>() {
+      if constexpr (Src == Pairs::Kept && sizeof...(T) == 2) {
+        if (shift) {
+          if (heat) f.template operator()<Src, T..., Conduction, ShiftingHeat>();
+          else f.template operator()<Src, T..., Shifting>();
+          return;
+        }
+      }
+      SPHASE_REQUIRE(!shift, "internal: particle shifting with interface terms or the continuity form");
       if (heat) f.template operator()<Src, T..., Conduction>();
       else f.template operator()<Src, T...>();
     };
@@ -309,6 +330,28 @@ class WcsphHuAdams2006 {
         }
       }
       rate_pairs = rate.pairs();
+    } else if (s.cfg.shifting == ShiftingKind::Fickian) {
+      // δr = −A h U Δt ∇C (at most kShiftCap h), u and H carried along to first order; U the
+      // largest speed at the start of the step (a function of the state: restarts bit for bit).
+      Real vmax2 = 0;
+      #pragma omp parallel for schedule(static) reduction(max : vmax2)
+      for (std::size_t i = 0; i < n; ++i) vmax2 = std::max(vmax2, norm2(v[i]));
+      const Real k_full = s.cfg.shifting_coefficient * s.kernel.h * std::sqrt(vmax2) * dt;
+      const Real cap = kShiftCap * s.kernel.h;
+      const VecD* grad_c = s.fluid.shift.data();
+      const VecD* dv = s.fluid.shift_dv.data();
+      const Real* dH = heat.on ? s.fluid.shift_dH.data() : nullptr;
+      #pragma omp parallel for schedule(static) reduction(max : moved2)
+      for (std::size_t i = 0; i < n; ++i) {
+        v[i] += (0.5 * dt) * a[i];
+        if (heat.on) heat.kick(i);
+        const Real k = k_full * norm(grad_c[i]) > cap ? cap / norm(grad_c[i]) : k_full;
+        v[i] -= k * dv[i];
+        if (dH) heat.add(i, -k * dH[i]);
+        x[i] += dt * v[i] - k * grad_c[i];
+        s.wrap_periodic(x[i]);
+        moved2 = std::max(moved2, s.moved2(i));
+      }
     } else {
       #pragma omp parallel for schedule(static) reduction(max : moved2)
       for (std::size_t i = 0; i < n; ++i) {
@@ -397,7 +440,8 @@ class WcsphHuAdams2006 {
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
       if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
       else if constexpr (Projection) {
-        if constexpr (std::is_same_v<First, Pressure>) evaluate_with<ForceSrc, true, ForceTerms...>(s);
+        constexpr bool shifting = ((std::is_same_v<ForceTerms, Shifting> || std::is_same_v<ForceTerms, ShiftingHeat>) || ...);
+        if constexpr (std::is_same_v<First, Pressure> && !shifting) evaluate_with<ForceSrc, true, ForceTerms...>(s);
       } else {
         evaluate_with<ForceSrc, false, First, ForceTerms...>(s);
       }
@@ -413,6 +457,10 @@ class WcsphHuAdams2006 {
     const Real* inv_c = nullptr;
     SPHASE_INLINE void kick(std::size_t i) const {
       H[i] += amount * dHdt[i];
+      T[i] = H[i] * inv_c[phase[i]];
+    }
+    SPHASE_INLINE void add(std::size_t i, Real dh) const {  // the shift's enthalpy change
+      H[i] += dh;
       T[i] = H[i] * inv_c[phase[i]];
     }
   };
@@ -468,13 +516,20 @@ class WcsphHuAdams2006 {
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + heat.pairs();
   }
 
-  // Wall temperatures of the fixed-temperature sides at time t: the odd (antisymmetric)
-  // continuation of the fluid's temperature through the wall, T_w = 2 T_s − T̃(x_m), with T_s
-  // the side's temperature at the wall point nearest the particle and T̃ the fluid temperature
-  // (Shepard interpolation) at the particle's mirror image x_m in the wall. A linear profile
-  // then continues exactly into the wall, so the fluid next to it feels the wall's temperature
-  // at the wall surface; with every wall particle simply at T_s the near-wall gradient was too
-  // weak (the fluid layer lost part of ΔT: 10 % lower effective Rayleigh number, docs/validation.md).
+  // Wall temperatures of the fixed-temperature sides at time t: the continuation of the fluid's
+  // temperature through the wall that is exact for a linear profile. T_s is the side's
+  // temperature at the wall point nearest the particle, x_m the particle's mirror image in the
+  // wall and T̃ the fluid temperature there by Shepard interpolation. T̃ is exact for a linear
+  // profile at the centroid x̄ of its weights, which the one-sided support near the wall puts
+  // deeper into the fluid than x_m, so the profile is extrapolated from there:
+  //   T_w = T_s − (T̃ − T_s) d_w / d_x̄,  d the distances from the wall surface
+  // (the plain odd continuation 2 T_s − T̃(x_m) where x̄ is closer to the wall than d_w/4, which
+  // does not occur on a wall with full layers). The fluid next to the wall then feels T_s at
+  // the wall surface. With every wall particle simply at T_s the near-wall gradient was too
+  // weak (10 % lower effective Rayleigh number); the odd continuation 2 T_s − T̃(x_m) gave a
+  // conduction layer an interior gradient 1.1 % (h = 1.5 dx, 60 × 30) too steep, and the heated
+  // cavity a Nusselt number that grew away from the reference under refinement
+  // (docs/validation.md).
   void set_wall_temperatures(System& s, Real t) const {
     WallSet<D>& w = s.walls;
     const FluidSet<D>& f = s.fluid;
@@ -495,14 +550,21 @@ class WcsphHuAdams2006 {
       }
       at[D] = t;
       const Real t_s = wall_temperature_[side](std::span<const double>(at.data(), at.size()));
-      Real num = 0, den = 0;
+      Real num = 0, den = 0, off = 0;
+      const int axis = static_cast<int>(side / 2);
       if (s.lists_built)
-        s.fluid_cells.for_each_neighbor(xm, f.x, support, [&](std::uint32_t b, const VecD&, Real r2) {
+        s.fluid_cells.for_each_neighbor(xm, f.x, support, [&](std::uint32_t b, const VecD& r, Real r2) {
           const Real wv = s.kernel.value(std::sqrt(r2)) * f.vol[b];
           num += wv * f.T[b];
           den += wv;
+          off += wv * r[axis];  // r = x_m − x_b
         });
-      w.T[k] = den > 0 ? 2 * t_s - num / den : t_s;
+      if (den <= 0) { w.T[k] = t_s; continue; }
+      // The Shepard mean is exact for a linear profile at the neighbours' centroid x̄, which a
+      // one-sided support puts deeper into the fluid than x_m: extrapolate from there.
+      const Real depth = std::abs(w.x[k][axis] - (side % 2 == 0 ? cfg.domain_min[axis] : cfg.domain_max[axis]));
+      const Real centroid = depth - (side % 2 == 0 ? 1 : -1) * off / den;  // distance of x̄ from the wall
+      w.T[k] = centroid > 0.25 * depth ? t_s - (num / den - t_s) * depth / centroid : 2 * t_s - num / den;
     }
   }
 
@@ -513,6 +575,7 @@ class WcsphHuAdams2006 {
     constexpr bool heat = (std::is_same_v<ForceTerms, Conduction> || ...);
     constexpr bool csf = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
     constexpr bool tension = csf || (std::is_same_v<ForceTerms, CapillaryStress> || ...);
+    constexpr bool shifting = ((std::is_same_v<ForceTerms, Shifting> || std::is_same_v<ForceTerms, ShiftingHeat>) || ...);
     std::conditional_t<tension, ColourDensityPass, DensityPass> density;
     NormalPass normal;
     CurvaturePass curvature;
@@ -602,6 +665,12 @@ class WcsphHuAdams2006 {
         } else {
           f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
         }
+        if constexpr (shifting) {
+          const VecD grad_c = sum.template get<sum::concentration_gradient>();
+          f.shift[i] = grad_c;
+          f.shift_dv[i] = sum.template get<sum::velocity_gradient>().along(grad_c);
+          if constexpr (heat) f.shift_dH[i] = dot(grad_c, sum.template get<sum::enthalpy_gradient>());
+        }
       });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
@@ -643,9 +712,13 @@ class WcsphHuAdams2006 {
       return SurfaceTension{sigma_};
     } else if constexpr (std::is_same_v<T, CapillaryStress>) {
       return CapillaryStress{sigma_};
+    } else if constexpr (std::is_same_v<T, Shifting>) {
+      return Shifting{};
+    } else if constexpr (std::is_same_v<T, ShiftingHeat>) {
+      return ShiftingHeat{heat_capacity_.data()};
     } else {
       static_assert(std::is_same_v<T, Conduction>);
-      return Conduction{k_pair_.data(), k_.data(), nph, eta2_};
+      return Conduction{k_pair_.data(), k_.data(), nph, eta2_, volume_scale2_};
     }
   }
   template <class... T>
@@ -719,9 +792,10 @@ class WcsphHuAdams2006 {
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
   // Heat transfer.
-  std::vector<Real> k_, k_pair_, inv_c_;   // conductivity, harmonic mean per phase pair, 1/c
+  std::vector<Real> k_, k_pair_, inv_c_, heat_capacity_;  // conductivity, harmonic mean per phase pair, 1/c, c
   std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
   Real weight_ = 1, t_ref_ = 0;
+  Real volume_scale2_ = 1;  // s0² of the conduction term (lattice_kernel_sum squared)
   bool reference_density_ = false;
   Real diffusion_time_ = std::numeric_limits<Real>::infinity();  // min over phases of ρ c / k [s/m²]
   std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)

@@ -6,6 +6,12 @@
 //   m_a c_a dT_a/dt = Σ_b 2 k̄_ab V_a V_b T_ab (r_ab·∇_a W_ab)/(r_ab² + η²),  k̄_ab = 2 k_a k_b/(k_a + k_b),
 // antisymmetric in a, b, so the total heat Σ m c T changes only through the walls.
 // r_ab·∇_a W_ab = r dW/dr < 0: a hotter particle loses heat to a colder one.
+// Volumes: V = 1/σ of the number density (fluid) and the same lattice value (walls), each
+// times s0 = Σ_lattice W dx^D (kernels/kernels.hpp: lattice_kernel_sum), so that a uniform
+// lattice has V = dx^D. Without it the pair's V_a V_b is (1/s0)² too small and the operator's
+// conductivity comes out 0.987 k at h = 1.5 dx with the Wendland C2 kernel (s0 = 1.0051 and
+// the lattice's Laplacian sum 0.9974: a conduction layer's Nu was 0.987, docs/validation.md);
+// with it 0.9974 k. The heat stays antisymmetric in a, b.
 // Walls: every wall particle exchanges heat with its fluid neighbours by the same pair with
 // k_w = k_a (k̄ = k_a), at its temperature T_w:
 //   fixed temperature: T_w is the side's temperature (a number or an expression of x, t);
@@ -21,6 +27,7 @@
 #include <cstdint>
 
 #include "sphase/core/pair_term.hpp"
+#include "sphase/kernels/kernels.hpp"
 
 namespace sphase {
 
@@ -30,6 +37,12 @@ struct heat { template <int D> using type = Real; static constexpr std::string_v
 }  // namespace sum
 
 struct ConductionClearyMonaghan1999 {
+  /// s0² for the kernel at spacing dx: the factor of every pair's V_a V_b.
+  template <int D, class Kernel>
+  static Real volume_scale2(const Kernel& kernel, Real dx) {
+    const Real s0 = lattice_kernel_sum<D>(kernel, dx);
+    return s0 * s0;
+  }
   /// Harmonic-mean conductivity k̄ = 2 k_a k_b/(k_a + k_b) [W/(m K)] (0 if both are 0).
   static Real pair_conductivity(Real k_a, Real k_b) {
     const Real s = k_a + k_b;
@@ -57,6 +70,7 @@ struct ConductionClearyMonaghan1999 {
     const Real* k;       // per phase [W/(m K)]
     std::size_t phases;
     Real eta2;           // (0.01 h)² [m²]
+    Real volume_scale2 = 1;  // s0², the lattice normalisation of V_a V_b [-]
 
     struct Particle { Real T, vol, k; const Real* k_row; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
@@ -65,7 +79,7 @@ struct ConductionClearyMonaghan1999 {
               pair_k + static_cast<std::size_t>(ph) * phases, ph};
     }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
-      const Real q = pair_heat(a.k_row[b.phase], a.vol, b.vol, a.T - b.T, g.r2 * g.f, g.r2, eta2);
+      const Real q = volume_scale2 * pair_heat(a.k_row[b.phase], a.vol, b.vol, a.T - b.T, g.r2 * g.f, g.r2, eta2);
       return {Sums<D, sums>(q), Sums<D, sums>(-q)};
     }
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t kw,
@@ -74,8 +88,8 @@ struct ConductionClearyMonaghan1999 {
       const Real t_aw = a.T - w.template get<wall_field::T>(kw);
       const Real flux = w.template get<wall_field::q>(kw) * dot(w.template get<wall_field::n_in>(kw), g.r);
       const Real vw = w.template get<wall_field::vol>(kw);
-      return Sums<D, sums>(pair_heat(a.k, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
-                           2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2));
+      return Sums<D, sums>(volume_scale2 * (pair_heat(a.k, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
+                                            2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2)));
     }
   };
 };

@@ -1,0 +1,240 @@
+// Particle shifting (physics/shifting/particle_shifting_lind2012.hpp): the concentration,
+// velocity and enthalpy gradients on hand-placed particles against hand-computed values, the
+// drift that applies δr = −A h U Δt ∇C, no shift on a uniform lattice (walls included), the
+// first-order field correction against a known velocity field, and the case-file errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "sphase/cases/lattice_fill.hpp"
+#include "sphase/engine/solver.hpp"
+#include "sphase/io/case_config.hpp"
+#include "sphase/kernels/kernels.hpp"
+#include "wcsph_test_support.hpp"
+
+using namespace sphase;
+using namespace sphase::test_support;
+
+namespace {
+
+// One phase (k = 2, c = 3) in an open box, heat transfer with a flow, shifting on.
+SimulationConfig one_phase_shifting(double dx) {
+  SimulationConfig c = two_phase_open_box(dx);
+  c.phases = {{"fluid", 1000, 1e-3, 7, 2.0, 3.0, 0}};
+  c.heat.enabled = true;
+  c.shifting = ShiftingKind::Fickian;
+  c.shifting_coefficient = 2;
+  return c;
+}
+
+std::size_t index_of_id(const FluidSet<2>& f, std::int64_t id) {
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.id[i] == id) return i;
+  return f.size();
+}
+
+}  // namespace
+
+TEST(ParticleShiftingLind2012, ThreeParticlesByHand) {
+  const double dx = 0.1, h = 1.5 * dx;
+  SimulationConfig c = one_phase_shifting(dx);
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.564, 0.548}}, Vec<2>{{0.47, 0.59}}};
+  fl.phase = {0, 0, 0};
+  fl.temperature = {1.0, 0.25, 0.5};
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  const Vec<2> vel[3] = {Vec<2>{{0.3, -0.1}}, Vec<2>{{-0.2, 0.05}}, Vec<2>{{0.1, 0.4}}};
+  for (std::size_t i = 0; i < 3; ++i) f.v[i] = vel[f.id[i]];
+  s.evaluate();
+
+  // By hand, in id order: σ, V = 1/σ, ∇_a W_ab = r_ab W'(r)/r.
+  const Vec<2>* x = fl.x.data();
+  const double H[3] = {3.0 * 1.0, 3.0 * 0.25, 3.0 * 0.5};
+  auto grad_w = [&](int a, int b) {
+    const Vec<2> r = x[a] - x[b];
+    const double d = norm(r);
+    return r * (dw2(d, h) / d);
+  };
+  double V[3];
+  for (int a = 0; a < 3; ++a) {
+    double sigma = w2(0, h);
+    for (int b = 0; b < 3; ++b)
+      if (b != a) sigma += w2(norm(x[a] - x[b]), h);
+    V[a] = 1 / sigma;
+  }
+  for (int a = 0; a < 3; ++a) {
+    Vec<2> grad_c{};
+    for (int b = 0; b < 3; ++b)
+      if (b != a) grad_c += V[b] * grad_w(a, b);
+    Vec<2> dv{};
+    double dH = 0;
+    for (int b = 0; b < 3; ++b)
+      if (b != a) {
+        const double along = dot(grad_c, grad_w(a, b));  // ∇C_a · ∇_a W_ab
+        dv += (V[b] * along) * (vel[b] - vel[a]);
+        dH += V[b] * along * (H[b] - H[a]);
+      }
+    const std::size_t i = index_of_id(f, a);
+    ASSERT_LT(i, f.size());
+    EXPECT_GT(norm(grad_c), 1.0);  // an irregular arrangement: a real gradient [1/m]
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_NEAR(f.shift[i][d], grad_c[d], 1e-12 * norm(grad_c)) << "particle " << a << " axis " << d;
+      EXPECT_NEAR(f.shift_dv[i][d], dv[d], 1e-12 * norm(dv)) << "particle " << a << " axis " << d;
+    }
+    EXPECT_NEAR(f.shift_dH[i], dH, 1e-12 * std::abs(dH)) << "particle " << a;
+  }
+}
+
+TEST(ParticleShiftingLind2012, DriftAppliesTheShiftAndCarriesTheFields) {
+  // One step: x' = x + Δt (v + ½Δt a − k (∇C·∇)u) − k ∇C with k = A h U Δt, U = max |v| at
+  // the start of the step;
+  // H' = H + ½Δt dH/dt − k ∇C·∇H.
+  const double dx = 0.1, h = 1.5 * dx;
+  SimulationConfig c = one_phase_shifting(dx);
+  c.max_density_deviation = 2;  // three particles alone are far below the lattice density
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.564, 0.548}}, Vec<2>{{0.47, 0.59}}};
+  fl.phase = {0, 0, 0};
+  fl.temperature = {1.0, 0.25, 0.5};
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  const Vec<2> vel[3] = {Vec<2>{{0.3, -0.1}}, Vec<2>{{-0.2, 0.05}}, Vec<2>{{0.1, 0.4}}};
+  for (std::size_t i = 0; i < 3; ++i) f.v[i] = vel[f.id[i]];
+  s.evaluate();
+  const auto before = s.state();
+  const double dt = s.dt();
+  const double U = std::sqrt(0.1 * 0.1 + 0.4 * 0.4);
+  const double k = 2 * h * U * dt;
+  s.step();
+  for (std::int64_t id = 0; id < 3; ++id) {
+    const std::size_t i0 = index_of_id(before.fluid, id), i1 = index_of_id(f, id);
+    const FluidSet<2>& b = before.fluid;
+    ASSERT_LT(k * norm(b.shift[i0]), 0.05 * h);  // below the cap
+    const Vec<2> v_half = b.v[i0] + (0.5 * dt) * b.a[i0] - k * b.shift_dv[i0];
+    const Vec<2> x_new = b.x[i0] + dt * v_half - k * b.shift[i0];
+    for (int d = 0; d < 2; ++d) EXPECT_NEAR(f.x[i1][d], x_new[d], 1e-14) << "particle " << id;
+    const double H_half = b.H[i0] + 0.5 * dt * b.dHdt[i0] - k * b.shift_dH[i0];
+    EXPECT_NEAR(f.H[i1], H_half + 0.5 * dt * f.dHdt[i1], 1e-14) << "particle " << id;
+    EXPECT_NEAR(f.T[i1], f.H[i1] / 3.0, 1e-15);
+  }
+}
+
+TEST(ParticleShiftingLind2012, UniformLatticeWithWallsIsNotShifted) {
+  // A closed box of fluid on its lattice with its wall layers: ∇C vanishes (the walls carry the
+  // lattice volume of the fluid), so nothing moves by shifting.
+  SimulationConfig c = one_phase_shifting(0.05);
+  c.heat.enabled = false;
+  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  RegionConfig all;
+  all.shape = RegionConfig::Shape::Box;
+  all.min = c.domain_min;
+  all.max = c.domain_max;
+  all.phase = 0;
+  c.regions = {all};
+  CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  const auto& f = s.fluid();
+  double worst = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, norm(f.shift[i]));
+  // |∇C| h is a relative measure (a displaced neighbour gives ~0.1); round-off level here.
+  EXPECT_LT(worst * c.h_over_dx * c.dx, 1e-12);
+}
+
+TEST(ParticleShiftingLind2012, CorrectionFollowsAKnownVelocityField) {
+  // Periodic box, a randomly perturbed lattice (±0.1 dx) carrying u = (sin 2πy, cos 2πx).
+  // (∇C·∇)u must approximate ∇C_y 2π cos 2πy, −∇C_x 2π sin 2πx: the SPH gradient on the perturbed
+  // lattice is first-order, measured at 2-3 % of |∇C| 2π in the mean; 10 % is the bound.
+  const double dx = 0.05;
+  SimulationConfig c = one_phase_shifting(dx);
+  c.heat.enabled = false;
+  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  cases::FluidLattice<2> fl;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.1 * dx, 0.1 * dx);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5) * dx + u(rng), (j + 0.5) * dx + u(rng)}});
+      fl.phase.push_back(0);
+    }
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  const double tau = 2 * pi;
+  for (std::size_t i = 0; i < f.size(); ++i) f.v[i] = Vec<2>{{std::sin(tau * f.x[i][1]), std::cos(tau * f.x[i][0])}};
+  s.evaluate();
+  double err = 0, size = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Vec<2> g = f.shift[i];
+    const Vec<2> exact{{g[1] * tau * std::cos(tau * f.x[i][1]), -g[0] * tau * std::sin(tau * f.x[i][0])}};
+    err += norm(f.shift_dv[i] - exact);
+    size += norm(g) * tau;
+  }
+  EXPECT_GT(size, 0);
+  std::printf("mean error of (grad C . grad) u: %.4f of |grad C| 2 pi\n", err / size);
+  EXPECT_LT(err / size, 0.10);
+}
+
+TEST(ParticleShiftingLind2012, CaseFileErrorsNameTheKey) {
+  const std::string base = R"(
+name = "box"
+dimension = 2
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[domain.boundary]
+x_min = "no_slip"
+x_max = "no_slip"
+y_min = "no_slip"
+y_max = "no_slip"
+[[phase]]
+name = "water"
+density = 1000.0
+viscosity = 1e-3
+[eos]
+sound_speed = 10.0
+[[region]]
+phase = "water"
+shape = "box"
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[time]
+end = 0.1
+)";
+  auto read = [&](const std::string& particles, const std::string& extra = "") {
+    const std::string text = base + extra + "[particles]\nresolution = 20\n" + particles;
+    io::CaseDocument doc = io::CaseDocument::from_string(text, "box.toml");
+    return io::read_case(doc);
+  };
+  auto error_of = [&](const std::string& particles, const std::string& extra = "") -> std::string {
+    try {
+      read(particles, extra);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(read("shifting = \"fickian\"\n").shifting, ShiftingKind::Fickian);
+  EXPECT_EQ(read("shifting = \"fickian\"\nshifting_coefficient = 4.0\n").shifting_coefficient, 4.0);
+  EXPECT_EQ(read("").shifting, ShiftingKind::None);
+  const std::string bad = error_of("shifting = \"fikian\"\n");
+  EXPECT_NE(bad.find("shifting"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("fickian"), std::string::npos) << bad;  // the allowed values
+  EXPECT_NE(bad.find("box.toml"), std::string::npos) << bad;
+  EXPECT_NE(error_of("shifting_coefficient = 2.0\n").find("only with shifting"), std::string::npos);
+  EXPECT_NE(error_of("shifting = \"fickian\"\nshifting_coefficient = -1.0\n").find("shifting_coefficient"), std::string::npos);
+  EXPECT_NE(error_of("shifting = \"fickian\"\ndensity = \"continuity\"\n").find("summation"), std::string::npos);
+  const std::string two_phase = "[[phase]]\nname = \"oil\"\ndensity = 900.0\nviscosity = 1e-3\n";
+  EXPECT_NE(error_of("shifting = \"fickian\"\n", two_phase).find("single-phase"), std::string::npos);
+  // An open side (a free surface): the y_max wall of the base case made open.
+  std::string open_case = base;
+  open_case.replace(open_case.find("y_max = \"no_slip\""), 17, "y_max = \"open\"   ");
+  std::string open_error;
+  try {
+    io::CaseDocument doc = io::CaseDocument::from_string(open_case + "[particles]\nresolution = 20\nshifting = \"fickian\"\n", "box.toml");
+    io::read_case(doc);
+  } catch (const std::exception& e) {
+    open_error = e.what();
+  }
+  EXPECT_NE(open_error.find("y_max is open"), std::string::npos) << open_error;
+}
