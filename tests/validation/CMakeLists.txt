@@ -46,12 +46,14 @@ sphase_add_validation(heat_slab_inhomogeneous 300 slow)
 sphase_add_validation(rayleigh_benard_onset 900 validation)
 # Vertical slot: the exact buoyant shear flow (about 10 s).
 sphase_add_validation(vertical_slot 300 validation)
-# Steady rolls against Clever & Busse (1974): Ra = 1e4 in CI (about 40 s on one thread); with
-# Ra = 5e4 it misses its 2 % target (docs/validation.md) and is run by hand.
-sphase_add_validation(rayleigh_benard_nusselt_ra1e4 900 validation)
-sphase_add_validation(rayleigh_benard_nusselt 1800 slow)
-# The heated cavity misses some of its targets (docs/validation.md): run by hand, not in CI.
+# Steady rolls against Clever & Busse (1974): conduction, Ra = 1e4 and 5e4 at 60 x 30 (about
+# 2.5 min on one thread).
+sphase_add_validation(rayleigh_benard_nusselt 1800 validation)
+# The heated cavity at 60x60 misses its Nu max target (docs/validation.md): run by hand.
 sphase_add_validation(heated_cavity 1800 slow)
+# The cavity at 120x120 meets every target of the 60x60 one (about 6 min on 1 thread); the
+# 60x60 run misses its Nu max by 4.9 % (docs/validation.md) and stays slow.
+sphase_add_validation_with(heated_cavity_120 heated_cavity 1800 validation --set particles.resolution=120)
 sphase_add_validation(heated_cavity_non_boussinesq 3600 slow)
 # Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
 sphase_add_validation(square_droplet 300 validation)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Heat transfer validations at full resolution, plots into docs/validation/:
+#   the slabs (25, 50, 100 particles across), the vertical slot with and without particle
+#   shifting, the heated cavity at 60x60 (the paper's 3,600 particles) and 120x120, and the
+#   non-Boussinesq cavity. Prints the validation lines; about 15 min on 2 threads.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+make -s build >/dev/null
+out=${1:-output/validate}
+S=build/release/apps/sphase/sphase
+status=0
+run() {  # validation, tag, plot file in its output folder, then --set arguments
+  local name=$1 tag=$2 png=$3; shift 3
+  $S validate "$name" --overwrite --output "$out/$tag" "$@" || status=$?
+  cp "$out/$tag/$png" "docs/validation/$tag.png" || status=$?
+}
+run heat_slab heat_slab profile.png
+run heat_slab_inhomogeneous heat_slab_inhomogeneous profile.png
+run vertical_slot vertical_slot profile.png
+run vertical_slot vertical_slot_no_shifting profile.png --set particles.shifting=none
+run heated_cavity heated_cavity_60x60 heated_cavity.png
+run heated_cavity heated_cavity_120x120 heated_cavity.png --set particles.resolution=120
+run heated_cavity_non_boussinesq heated_cavity_non_boussinesq_60x60 heated_cavity.png
+exit $status
