@@ -142,6 +142,45 @@ TEST(ParticleShiftingLind2012, UniformLatticeWithWallsIsNotShifted) {
   EXPECT_LT(worst * c.h_over_dx * c.dx, 1e-12);
 }
 
+TEST(ParticleShiftingLind2012, UniformLatticeWithWallsIsNotShifted3D) {
+  // The same in 3-D (a cube of side 0.4, dx = 0.05, no-slip walls), then a few steps of a
+  // random velocity field: the shifts stay below the cap and the run stays sound.
+  SimulationConfig c;
+  c.dim = 3;
+  c.domain_min = {0, 0, 0};
+  c.domain_max = {0.4, 0.4, 0.4};
+  for (auto& b : c.boundary) b = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.dx = 0.05;
+  c.phases = {{"fluid", 1000, 1e-2, 7}};
+  c.sound_speed = 20;
+  c.gravity = {0, 0, 0};
+  c.shifting = ShiftingKind::Fickian;
+  RegionConfig all;
+  all.shape = RegionConfig::Shape::Box;
+  all.min = c.domain_min;
+  all.max = c.domain_max;
+  all.phase = 0;
+  c.regions = {all};
+  CaseSolver<3, WendlandC2<3>> s(c, cases::fill_fluid<3>(c), cases::fill_walls<3>(c));
+  auto& f = s.fluid();
+  double worst = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, norm(f.shift[i]));
+  EXPECT_LT(worst * c.h_over_dx * c.dx, 1e-12);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (std::size_t i = 0; i < f.size(); ++i) f.v[i] = Vec<3>{{u(rng), u(rng), u(rng)}};
+  s.evaluate();
+  for (int k = 0; k < 20; ++k) s.step();
+  worst = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, norm(f.shift[i]));
+  EXPECT_GT(worst, 0);  // the random motion disorders the lattice: a real gradient
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_GT(f.x[i][d], c.domain_min[d]);
+      EXPECT_LT(f.x[i][d], c.domain_max[d]);
+    }
+}
+
 TEST(ParticleShiftingLind2012, CorrectionFollowsAKnownVelocityField) {
   // Periodic box, a randomly perturbed lattice (±0.1 dx) carrying u = (sin 2πy, cos 2πx).
   // (∇C·∇)u must approximate ∇C_y 2π cos 2πy, −∇C_x 2π sin 2πx: the SPH gradient on the perturbed
