@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <memory>
 #include <random>
 
 #include "sphase/cases/lattice_fill.hpp"
@@ -35,23 +37,33 @@ std::size_t index_of_id(const FluidSet<2>& f, std::int64_t id) {
   return f.size();
 }
 
+// Three hand-placed particles (by id: positions kThree, temperatures 1, 0.25, 0.5, velocities
+// kThreeVelocity), evaluated at those velocities.
+const Vec<2> kThree[3] = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.564, 0.548}}, Vec<2>{{0.47, 0.59}}};
+const Vec<2> kThreeVelocity[3] = {Vec<2>{{0.3, -0.1}}, Vec<2>{{-0.2, 0.05}}, Vec<2>{{0.1, 0.4}}};
+
+std::unique_ptr<CaseSolver<2, WendlandC2<2>>> three_particles(const SimulationConfig& c) {
+  cases::FluidLattice<2> fl;
+  fl.x.assign(std::begin(kThree), std::end(kThree));
+  fl.phase = {0, 0, 0};
+  fl.temperature = {1.0, 0.25, 0.5};
+  auto s = std::make_unique<CaseSolver<2, WendlandC2<2>>>(c, fl, cases::WallLattice<2>{});
+  auto& f = s->fluid();
+  for (std::size_t i = 0; i < 3; ++i) f.v[i] = kThreeVelocity[f.id[i]];
+  s->evaluate();
+  return s;
+}
+
 }  // namespace
 
 TEST(ParticleShiftingLind2012, ThreeParticlesByHand) {
   const double dx = 0.1, h = 1.5 * dx;
-  SimulationConfig c = one_phase_shifting(dx);
-  cases::FluidLattice<2> fl;
-  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.564, 0.548}}, Vec<2>{{0.47, 0.59}}};
-  fl.phase = {0, 0, 0};
-  fl.temperature = {1.0, 0.25, 0.5};
-  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
-  auto& f = s.fluid();
-  const Vec<2> vel[3] = {Vec<2>{{0.3, -0.1}}, Vec<2>{{-0.2, 0.05}}, Vec<2>{{0.1, 0.4}}};
-  for (std::size_t i = 0; i < 3; ++i) f.v[i] = vel[f.id[i]];
-  s.evaluate();
+  const auto solver = three_particles(one_phase_shifting(dx));
+  const auto& f = solver->fluid();
+  const Vec<2>* vel = kThreeVelocity;
 
   // By hand, in id order: σ, V = 1/σ, ∇_a W_ab = r_ab W'(r)/r.
-  const Vec<2>* x = fl.x.data();
+  const Vec<2>* x = kThree;
   const double H[3] = {3.0 * 1.0, 3.0 * 0.25, 3.0 * 0.5};
   auto grad_w = [&](int a, int b) {
     const Vec<2> r = x[a] - x[b];
@@ -95,15 +107,9 @@ TEST(ParticleShiftingLind2012, DriftAppliesTheShiftAndCarriesTheFields) {
   const double dx = 0.1, h = 1.5 * dx;
   SimulationConfig c = one_phase_shifting(dx);
   c.max_density_deviation = 2;  // three particles alone are far below the lattice density
-  cases::FluidLattice<2> fl;
-  fl.x = {Vec<2>{{0.5, 0.5}}, Vec<2>{{0.564, 0.548}}, Vec<2>{{0.47, 0.59}}};
-  fl.phase = {0, 0, 0};
-  fl.temperature = {1.0, 0.25, 0.5};
-  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
-  auto& f = s.fluid();
-  const Vec<2> vel[3] = {Vec<2>{{0.3, -0.1}}, Vec<2>{{-0.2, 0.05}}, Vec<2>{{0.1, 0.4}}};
-  for (std::size_t i = 0; i < 3; ++i) f.v[i] = vel[f.id[i]];
-  s.evaluate();
+  const auto solver = three_particles(c);
+  auto& s = *solver;
+  const auto& f = s.fluid();
   const auto before = s.state();
   const double dt = s.dt();
   const double U = std::sqrt(0.1 * 0.1 + 0.4 * 0.4);

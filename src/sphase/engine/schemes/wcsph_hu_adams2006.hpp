@@ -85,6 +85,8 @@ class WcsphHuAdams2006 {
   using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
   using Shifting = ParticleShiftingLind2012::Term<D, false>;
   using ShiftingHeat = ParticleShiftingLind2012::Term<D, true>;
+  template <class... T>
+  static constexpr bool has_shifting = ((std::is_same_v<T, Shifting> || std::is_same_v<T, ShiftingHeat>) || ...);
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -336,7 +338,7 @@ class WcsphHuAdams2006 {
       Real vmax2 = 0;
       #pragma omp parallel for schedule(static) reduction(max : vmax2)
       for (std::size_t i = 0; i < n; ++i) vmax2 = std::max(vmax2, norm2(v[i]));
-      const Real k_full = s.cfg.shifting_coefficient * s.kernel.h * std::sqrt(vmax2) * dt;
+      const Real k_full = ParticleShiftingLind2012::coefficient(s.cfg.shifting_coefficient, s.kernel.h, std::sqrt(vmax2), dt);
       const Real cap = kShiftCap * s.kernel.h;
       const VecD* grad_c = s.fluid.shift.data();
       const VecD* dv = s.fluid.shift_dv.data();
@@ -345,7 +347,7 @@ class WcsphHuAdams2006 {
       for (std::size_t i = 0; i < n; ++i) {
         v[i] += (0.5 * dt) * a[i];
         if (heat.on) heat.kick(i);
-        const Real k = k_full * norm(grad_c[i]) > cap ? cap / norm(grad_c[i]) : k_full;
+        const Real k = ParticleShiftingLind2012::factor(k_full, norm(grad_c[i]), cap);
         v[i] -= k * dv[i];
         if (dH) heat.add(i, -k * dH[i]);
         x[i] += dt * v[i] - k * grad_c[i];
@@ -440,8 +442,7 @@ class WcsphHuAdams2006 {
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
       if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
       else if constexpr (Projection) {
-        constexpr bool shifting = ((std::is_same_v<ForceTerms, Shifting> || std::is_same_v<ForceTerms, ShiftingHeat>) || ...);
-        if constexpr (std::is_same_v<First, Pressure> && !shifting) evaluate_with<ForceSrc, true, ForceTerms...>(s);
+        if constexpr (std::is_same_v<First, Pressure> && !has_shifting<ForceTerms...>) evaluate_with<ForceSrc, true, ForceTerms...>(s);
       } else {
         evaluate_with<ForceSrc, false, First, ForceTerms...>(s);
       }
@@ -575,7 +576,7 @@ class WcsphHuAdams2006 {
     constexpr bool heat = (std::is_same_v<ForceTerms, Conduction> || ...);
     constexpr bool csf = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
     constexpr bool tension = csf || (std::is_same_v<ForceTerms, CapillaryStress> || ...);
-    constexpr bool shifting = ((std::is_same_v<ForceTerms, Shifting> || std::is_same_v<ForceTerms, ShiftingHeat>) || ...);
+    constexpr bool shifting = has_shifting<ForceTerms...>;
     std::conditional_t<tension, ColourDensityPass, DensityPass> density;
     NormalPass normal;
     CurvaturePass curvature;

@@ -58,12 +58,11 @@ struct ParticleShiftingLind2012 {
     return t;
   }
 
-  /// Displacement δr = −A h U Δt ∇C, limited to |δr| ≤ cap (returned as the factor that
-  /// multiplies ∇C and the gradients: the fields follow the limited displacement).
-  SPHASE_INLINE static Real factor(Real coefficient, Real h, Real speed, Real dt, Real grad_c_norm, Real cap) {
-    const Real k = coefficient * h * speed * dt;
-    return k * grad_c_norm > cap ? cap / grad_c_norm : k;
-  }
+  /// D = A h U Δt [m²].
+  SPHASE_INLINE static Real coefficient(Real a, Real h, Real speed, Real dt) { return a * h * speed * dt; }
+  /// The factor k of δr = −k ∇C for a particle: D, or less where |δr| would exceed cap (the
+  /// velocity and enthalpy corrections take the same k: the fields follow the limited shift).
+  SPHASE_INLINE static Real factor(Real d, Real grad_c_norm, Real cap) { return d * grad_c_norm > cap ? cap / grad_c_norm : d; }
 
   /// Pair-loop term (joins the force pass). Heat: also the enthalpy gradient.
   template <int D, bool Heat>
@@ -88,8 +87,8 @@ struct ParticleShiftingLind2012 {
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k,
                                           const PairGeometry<D>& g) const {
       const Vec<D> vgw = w.template get<wall_field::vol>(k) * g.grad();
-      const Real slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;
-      return Sums<D, sums>(vgw, outer(Vec<D>(slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw));
+      const Real no_slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;  // free-slip walls: no velocity
+      return Sums<D, sums>(vgw, outer(Vec<D>(no_slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw));
     }
   };
 
@@ -115,8 +114,8 @@ struct ParticleShiftingLind2012 {
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k,
                                           const PairGeometry<D>& g) const {
       const Vec<D> vgw = w.template get<wall_field::vol>(k) * g.grad();
-      const Real slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;
-      return Sums<D, sums>(vgw, outer(Vec<D>(slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw),
+      const Real no_slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;  // free-slip walls: no velocity
+      return Sums<D, sums>(vgw, outer(Vec<D>(no_slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw),
                            (a.c * w.template get<wall_field::T>(k) - a.H) * vgw);
     }
   };
