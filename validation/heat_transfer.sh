@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Heat transfer validations at full resolution, plots into docs/validation/:
 #   the slabs (25, 50, 100 particles across), the vertical slot with and without particle
-#   shifting, the heated cavity at 60x60 (the paper's 3,600 particles) and 120x120, and the
-#   non-Boussinesq cavity. Prints the validation lines; about 15 min on 2 threads.
+#   shifting, the heated cavity at 60x60 (the paper's 3,600 particles) and 120x120, with the
+#   Boussinesq and the non-Boussinesq term. Prints the validation lines; about 15 min on 2 threads.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 make -s build >/dev/null
@@ -21,4 +21,5 @@ run vertical_slot vertical_slot_no_shifting profile.png --set particles.shifting
 run heated_cavity heated_cavity_60x60 heated_cavity.png
 run heated_cavity heated_cavity_120x120 heated_cavity.png --set particles.resolution=120
 run heated_cavity_non_boussinesq heated_cavity_non_boussinesq_60x60 heated_cavity.png
+run heated_cavity_non_boussinesq heated_cavity_non_boussinesq_120x120 heated_cavity.png --set particles.resolution=120
 exit $status

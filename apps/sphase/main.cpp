@@ -292,7 +292,9 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
     if (c.heat.enabled) {
       const char* buoyancy = c.heat.buoyancy == HeatConfig::Buoyancy::Boussinesq
                                  ? (c.heat.weight ? "boussinesq" : "boussinesq without the weight")
-                                 : (c.heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? "reference_density" : "none");
+                                 : (c.heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity
+                                        ? (c.heat.weight ? "reference_density" : "reference_density, hydrostatic weight split off")
+                                        : "none");
       std::printf("  heat transfer%s: buoyancy %s, T_ref = %.6g", c.heat.conduction_only ? " (conduction only)" : "", buoyancy,
                   c.heat.reference_temperature);
       if (c.heat.rayleigh > 0) std::printf(", Ra = %.6g, Pr = %.6g (non-dimensional)", c.heat.rayleigh, c.heat.prandtl);

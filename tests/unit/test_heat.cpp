@@ -118,18 +118,28 @@ TEST(ConductionClearyMonaghan1999, FixedTemperatureWallPairByHand) {
 
 TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {
   // A closed box, all sides adiabatic, two materials, a random temperature field; once with the
-  // particles still and once with a Boussinesq flow. The walls take the exchange-weighted mean
-  // temperature of their fluid neighbours, so no heat crosses them: Σ m H stays put to round-off.
-  for (bool flow : {false, true}) {
+  // particles still, once with a Boussinesq flow, and once with one material, a flow and
+  // particle shifting (which moves each particle with its own heat). The walls take the
+  // exchange-weighted mean temperature of their fluid neighbours, so no heat crosses them:
+  // Σ m H stays put to round-off.
+  for (int run = 0; run < 3; ++run) {
+    const bool flow = run > 0, shifting = run == 2;
     SimulationConfig c = two_material_config(0.05);
+    if (shifting) {
+      c.phases.resize(1);
+      c.shifting = ShiftingKind::Fickian;
+      c.shifting_coefficient = 2;
+    }
     c.domain_max = {1, 1};
     for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
     c.heat.conduction_only = !flow;
     if (flow) {
       c.phases[0].viscosity = 1;
-      c.phases[1].viscosity = 2;
       c.phases[0].expansion = 0.01;
-      c.phases[1].expansion = 0.02;
+      if (!shifting) {
+        c.phases[1].viscosity = 2;
+        c.phases[1].expansion = 0.02;
+      }
       c.heat.buoyancy = HeatConfig::Buoyancy::Boussinesq;
       c.heat.weight = false;
       c.gravity = {0, -10};
@@ -140,7 +150,7 @@ TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {
     for (int i = 0; i < 20; ++i)
       for (int j = 0; j < 20; ++j) {
         fl.x.push_back(Vec<2>{{(i + 0.5) * 0.05, (j + 0.5) * 0.05}});
-        fl.phase.push_back(i < 10 ? 0 : 1);
+        fl.phase.push_back(i < 10 || shifting ? 0 : 1);
         fl.temperature.push_back(u(rng));
       }
     CaseSolver<2, WendlandC2<2>> s(c, fl, cases::fill_walls<2>(c));
@@ -149,7 +159,13 @@ TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {
     for (double t : s.fluid().T) spread0 = std::max(spread0, std::abs(t - 0.5));
     for (int k = 0; k < 50; ++k) s.step();
     const double q1 = total_heat(s.fluid());
-    EXPECT_NEAR(q1, q0, 1e-12 * std::abs(q0)) << (flow ? "with flow" : "still");
+    const char* what = shifting ? "with flow and shifting" : (flow ? "with flow" : "still");
+    EXPECT_NEAR(q1, q0, 1e-12 * std::abs(q0)) << what;
+    if (shifting) {  // the shift did act
+      double shift_max = 0;
+      for (const auto& g : s.fluid().shift) shift_max = std::max(shift_max, norm(g));
+      EXPECT_GT(shift_max, 0.0);
+    }
     double spread1 = 0;
     for (double t : s.fluid().T) spread1 = std::max(spread1, std::abs(t - 0.5));
     EXPECT_LT(spread1, spread0);  // and heat did flow (the field smoothed out)
@@ -193,6 +209,33 @@ TEST(HeatTransfer, BoussinesqBodyForce) {
   fl.temperature = {3.0};
   CaseSolver<2, WendlandC2<2>> s(c, fl, {});
   EXPECT_NEAR(s.fluid().a[0][1], -0.5 * (3.0 - 1.0) * -2.0, 1e-12);  // +2: the warm particle rises
+  EXPECT_EQ(s.fluid().a[0][0], 0.0);
+}
+
+TEST(HeatTransfer, ReferenceDensityWithoutWeightHasTheSplitBodyForce) {
+  // Non-Boussinesq without the weight: the hydrostatic pressure of rho0 is split off, and a
+  // particle feels g (1 - rho0/rho) with its own density rho = m sigma (no neighbours here, so
+  // no pressure force).
+  EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::body_factor(0, 950), 1.0);  // the full weight
+  EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::body_factor(1000, 800), -0.25);
+  SimulationConfig c = two_material_config(0.1);
+  c.phases.resize(1);
+  c.phases[0].expansion = 0.5;
+  c.heat.conduction_only = false;
+  c.heat.buoyancy = HeatConfig::Buoyancy::ReferenceDensity;
+  c.heat.weight = false;
+  c.heat.reference_temperature = 1;
+  c.gravity = {0, -2};
+  c.max_density_deviation = 2;  // one particle alone is far below the lattice density
+  cases::FluidLattice<2> fl;
+  fl.x = {Vec<2>{{0.5, 0.5}}};
+  fl.phase = {0};
+  fl.temperature = {1.2};
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  const double rho = s.fluid().rho[0], rho0 = c.phases[0].density;
+  ASSERT_LT(rho, rho0);  // alone, its number density is the kernel's centre value only
+  EXPECT_NEAR(s.fluid().a[0][1], -2.0 * (1 - rho0 / rho), 1e-12 * std::abs(2.0 * rho0 / rho));
+  EXPECT_GT(s.fluid().a[0][1], 0.0);  // lighter than rho0: it rises
   EXPECT_EQ(s.fluid().a[0][0], 0.0);
 }
 

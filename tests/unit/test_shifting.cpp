@@ -1,7 +1,8 @@
-// Particle shifting (physics/shifting/particle_shifting_lind2012.hpp): the concentration,
-// velocity and enthalpy gradients on hand-placed particles against hand-computed values, the
-// drift that applies δr = −A h U Δt ∇C, no shift on a uniform lattice (walls included), the
-// first-order field correction against a known velocity field, and the case-file errors.
+// Particle shifting (physics/shifting/particle_shifting_lind2012.hpp): the concentration and
+// velocity gradients on hand-placed particles against hand-computed values, the drift that
+// applies δr = −A h U Δt ∇C and leaves each particle its heat, no shift on a uniform lattice
+// (walls included), the first-order velocity correction against a known velocity field, and the
+// case-file errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,6 @@ TEST(ParticleShiftingLind2012, ThreeParticlesByHand) {
 
   // By hand, in id order: σ, V = 1/σ, ∇_a W_ab = r_ab W'(r)/r.
   const Vec<2>* x = kThree;
-  const double H[3] = {3.0 * 1.0, 3.0 * 0.25, 3.0 * 0.5};
   auto grad_w = [&](int a, int b) {
     const Vec<2> r = x[a] - x[b];
     const double d = norm(r);
@@ -82,12 +82,10 @@ TEST(ParticleShiftingLind2012, ThreeParticlesByHand) {
     for (int b = 0; b < 3; ++b)
       if (b != a) grad_c += V[b] * grad_w(a, b);
     Vec<2> dv{};
-    double dH = 0;
     for (int b = 0; b < 3; ++b)
       if (b != a) {
         const double along = dot(grad_c, grad_w(a, b));  // ∇C_a · ∇_a W_ab
         dv += (V[b] * along) * (vel[b] - vel[a]);
-        dH += V[b] * along * (H[b] - H[a]);
       }
     const std::size_t i = index_of_id(f, a);
     ASSERT_LT(i, f.size());
@@ -96,14 +94,12 @@ TEST(ParticleShiftingLind2012, ThreeParticlesByHand) {
       EXPECT_NEAR(f.shift[i][d], grad_c[d], 1e-12 * norm(grad_c)) << "particle " << a << " axis " << d;
       EXPECT_NEAR(f.shift_dv[i][d], dv[d], 1e-12 * norm(dv)) << "particle " << a << " axis " << d;
     }
-    EXPECT_NEAR(f.shift_dH[i], dH, 1e-12 * std::abs(dH)) << "particle " << a;
   }
 }
 
 TEST(ParticleShiftingLind2012, DriftAppliesTheShiftAndCarriesTheFields) {
   // One step: x' = x + Δt (v + ½Δt a − k (∇C·∇)u) − k ∇C with k = A h U Δt, U = max |v| at
-  // the start of the step;
-  // H' = H + ½Δt dH/dt − k ∇C·∇H.
+  // the start of the step; H' = H + ½Δt dH/dt (the shift moves the particle with its heat).
   const double dx = 0.1, h = 1.5 * dx;
   SimulationConfig c = one_phase_shifting(dx);
   c.max_density_deviation = 2;  // three particles alone are far below the lattice density
@@ -122,7 +118,7 @@ TEST(ParticleShiftingLind2012, DriftAppliesTheShiftAndCarriesTheFields) {
     const Vec<2> v_half = b.v[i0] + (0.5 * dt) * b.a[i0] - k * b.shift_dv[i0];
     const Vec<2> x_new = b.x[i0] + dt * v_half - k * b.shift[i0];
     for (int d = 0; d < 2; ++d) EXPECT_NEAR(f.x[i1][d], x_new[d], 1e-14) << "particle " << id;
-    const double H_half = b.H[i0] + 0.5 * dt * b.dHdt[i0] - k * b.shift_dH[i0];
+    const double H_half = b.H[i0] + 0.5 * dt * b.dHdt[i0];
     EXPECT_NEAR(f.H[i1], H_half + 0.5 * dt * f.dHdt[i1], 1e-14) << "particle " << id;
     EXPECT_NEAR(f.T[i1], f.H[i1] / 3.0, 1e-15);
   }

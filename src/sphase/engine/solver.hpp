@@ -211,7 +211,8 @@ class Solver {
       const bool boussinesq = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq;
       for (std::size_t i = 0; i < lattice.x.size(); ++i) {
         const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - heat.reference_temperature;
-        weight.push_back(boussinesq ? (heat.weight ? 1 : 0) - beta * dT : 1);
+        // Non-Boussinesq without the weight: the body force g (1 − ρ0/ρ) with ρ = s ρ0.
+        weight.push_back(boussinesq ? (heat.weight ? 1 : 0) - beta * dT : (heat.weight ? 1 : 1 - 1 / (1 - beta * dT)));
         scale.push_back(boussinesq ? 1 : 1 - beta * dT);
       }
     }

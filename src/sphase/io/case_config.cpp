@@ -330,11 +330,14 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
   h.initial_temperature = temperature_text(*heat, "initial_temperature", coordinate_names(c.dim));
   if (h.initial_temperature.empty()) h.initial_temperature = full_precision(h.reference_temperature);
   h.conduction_only = heat->boolean("conduction_only", false);
-  if (heat->has("weight") && h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
-    heat->fail("weight", "applies to buoyancy = \"boussinesq\" only");
+  if (heat->has("weight") && h.buoyancy == HeatConfig::Buoyancy::None)
+    heat->fail("weight", "applies to buoyancy = \"boussinesq\" or \"reference_density\" only");
   if (nondim && heat->has("weight")) heat->fail("weight", "the non-dimensional form (eq. 38) has no weight term; remove the key");
   // Read (and so stored with the run's parameters) only where it applies.
-  h.weight = nondim ? false : (h.buoyancy == HeatConfig::Buoyancy::Boussinesq ? heat->boolean("weight", true) : true);
+  h.weight = nondim ? false : (h.buoyancy != HeatConfig::Buoyancy::None ? heat->boolean("weight", true) : true);
+  if (h.buoyancy == HeatConfig::Buoyancy::ReferenceDensity && c.projection_scheme())
+    heat->fail("buoyancy", "\"reference_density\" acts through the equation of state, which the projection schemes do not "
+                           "have (they keep the density at rho0): use buoyancy = \"boussinesq\" or scheme.name = \"wcsph\"");
   if (h.conduction_only && h.buoyancy != HeatConfig::Buoyancy::None)
     heat->fail("buoyancy", "a conduction-only case has no flow: remove buoyancy or conduction_only");
 

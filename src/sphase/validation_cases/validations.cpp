@@ -680,19 +680,47 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
   std::vector<Real> k;
   for (const auto& ph : cfg.phases) k.push_back(ph.conductivity);
   const Real h = s.kernel().h;
-  const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h,
-                                          ConductionClearyMonaghan1999::volume_scale2<D>(s.kernel(), cfg.dx));
   const Real L = cfg.domain_max[1] - cfg.domain_min[1];
-  const auto cold = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
-  const auto hot = wall_nusselt<D>(w, inflow, 0, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+  // The steady state of moving particles fluctuates about its mean (the local wall flux of a
+  // bin one spacing wide by a few per cent as particles pass): the wall Nusselt numbers and the
+  // mid-line velocities are averaged over one more steady window after the steady state,
+  // sampled every 50 steps (the run's own end state is the first sample).
+  WallNusselt cold, hot;
+  std::vector<Sample<D>> vline, hline;
+  int samples = 0;
+  auto sample = [&] {
+    const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h,
+                                            ConductionClearyMonaghan1999::volume_scale2<D>(s.kernel(), cfg.dx));
+    const auto c = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+    const auto ho = wall_nusselt<D>(w, inflow, 0, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+    // Mid-line velocities (Shepard interpolation, 401 points).
+    const auto vl = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.5, 0.0}}, Vec<D>{{0.5, 1.0}}, 401);
+    const auto hl = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.0, 0.5}}, Vec<D>{{1.0, 0.5}}, 401);
+    if (samples == 0) {
+      cold = c; hot = ho; vline = vl; hline = hl;
+    } else {
+      for (std::size_t b = 0; b < c.nu.size(); ++b) { cold.nu[b] += c.nu[b]; hot.nu[b] += ho.nu[b]; }
+      cold.mean += c.mean; hot.mean += ho.mean;
+      for (std::size_t i = 0; i < vl.size(); ++i) { vline[i].v += vl[i].v; hline[i].v += hl[i].v; }
+    }
+    ++samples;
+  };
+  sample();
+  const Real t_end = s.time() + cfg.steady_window;
+  for (long n = 1; s.time() < t_end; ++n) {
+    s.step();
+    if (n % 50 == 0) sample();
+  }
+  const Real inv = Real(1) / samples;
+  for (std::size_t b = 0; b < cold.nu.size(); ++b) { cold.nu[b] *= inv; hot.nu[b] *= inv; }
+  cold.mean *= inv; hot.mean *= inv;
+  for (std::size_t i = 0; i < vline.size(); ++i) { vline[i].v *= inv; hline[i].v *= inv; }
+  std::printf("%s: averaged over %d samples from t* = %.4g to %.4g\n", ctx.name.c_str(), samples, t_end - cfg.steady_window, s.time());
   std::size_t imax = 0;
   for (std::size_t b = 0; b < cold.nu.size(); ++b)
     if (cold.nu[b] > cold.nu[imax]) imax = b;
   const Real nu_max = cold.nu[imax], y_nu_max = cold.s[imax];
   const Real nu_min = *std::min_element(cold.nu.begin(), cold.nu.end());
-  // Mid-line velocities (Shepard interpolation, 401 points).
-  const auto vline = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.5, 0.0}}, Vec<D>{{0.5, 1.0}}, 401);
-  const auto hline = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.0, 0.5}}, Vec<D>{{1.0, 0.5}}, 401);
   Real u_max = -1e300, y_u = 0, v_max = -1e300, x_v = 0;
   for (const auto& p : vline)
     if (p.v[0] > u_max) { u_max = p.v[0]; y_u = p.x[1]; }

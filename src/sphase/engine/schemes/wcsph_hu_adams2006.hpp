@@ -16,8 +16,8 @@
 // force. A conduction-only case (solids) keeps the particles still and runs the density, wall
 // and conduction passes only.
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
-// order) [; with shifting the drift adds the shift δr = −A h U Δt ∇C and carries u and H
-// along with it], adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
+// order) [; with shifting the drift adds the shift δr = −A h U Δt ∇C and carries u along
+// with it; each particle keeps its heat], adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
 // choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
 // compiled passes once per evaluation;
 // the loops never branch on them.
@@ -83,10 +83,9 @@ class WcsphHuAdams2006 {
   using Curvature = CsfMorris2000::CurvatureTerm<D>;
   using SurfaceTension = CsfMorris2000::ForceTerm<D>;
   using CapillaryStress = CapillaryStressHuAdams2006::Term<D>;
-  using Shifting = ParticleShiftingLind2012::Term<D, false>;
-  using ShiftingHeat = ParticleShiftingLind2012::Term<D, true>;
+  using Shifting = ParticleShiftingLind2012::Term<D>;
   template <class... T>
-  static constexpr bool has_shifting = ((std::is_same_v<T, Shifting> || std::is_same_v<T, ShiftingHeat>) || ...);
+  static constexpr bool has_shifting = (std::is_same_v<T, Shifting> || ...);
 
   // Passes.
   using DensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity>;
@@ -110,7 +109,7 @@ class WcsphHuAdams2006 {
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
     if (cfg.heat.enabled) m |= FieldList<fluid_field::T, fluid_field::H, fluid_field::dHdt>::mask;
     if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
-    if (cfg.shifting == ShiftingKind::Fickian) m |= FieldList<fluid_field::shift, fluid_field::shift_dv, fluid_field::shift_dH>::mask;
+    if (cfg.shifting == ShiftingKind::Fickian) m |= FieldList<fluid_field::shift, fluid_field::shift_dv>::mask;
     return m;
   }
   /// Wall fields: all, less the thermal ones without heat transfer.
@@ -183,6 +182,8 @@ class WcsphHuAdams2006 {
         heat_capacity_.push_back(ph.heat_capacity);
         beta_boussinesq_.push_back(heat.buoyancy == HeatConfig::Buoyancy::Boussinesq ? ph.expansion : 0);
         beta_reference_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? ph.expansion : 0);
+        // Non-Boussinesq without the weight: ρ0 g and its hydrostatic pressure are split off.
+        rho_balanced_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity && !heat.weight ? ph.density : 0);
         if (ph.conductivity > 0) diffusion_time_ = std::min(diffusion_time_, ph.density * ph.heat_capacity / ph.conductivity);
       }
       for (Real ka : k_)
@@ -259,7 +260,7 @@ class WcsphHuAdams2006 {
     auto with_heat = [&]<Pairs Src, class... T>() {
       if constexpr (Src == Pairs::Kept && sizeof...(T) == 2) {
         if (shift) {
-          if (heat) f.template operator()<Src, T..., Conduction, ShiftingHeat>();
+          if (heat) f.template operator()<Src, T..., Conduction, Shifting>();
           else f.template operator()<Src, T..., Shifting>();
           return;
         }
@@ -333,7 +334,7 @@ class WcsphHuAdams2006 {
       }
       rate_pairs = rate.pairs();
     } else if (s.cfg.shifting == ShiftingKind::Fickian) {
-      // δr = −A h U Δt ∇C (at most kShiftCap h), u and H carried along to first order; U the
+      // δr = −A h U Δt ∇C (at most kShiftCap h), u carried along to first order; U the
       // largest speed at the start of the step (a function of the state: restarts bit for bit).
       Real vmax2 = 0;
       #pragma omp parallel for schedule(static) reduction(max : vmax2)
@@ -342,14 +343,12 @@ class WcsphHuAdams2006 {
       const Real cap = kShiftCap * s.kernel.h;
       const VecD* grad_c = s.fluid.shift.data();
       const VecD* dv = s.fluid.shift_dv.data();
-      const Real* dH = heat.on ? s.fluid.shift_dH.data() : nullptr;
       #pragma omp parallel for schedule(static) reduction(max : moved2)
       for (std::size_t i = 0; i < n; ++i) {
         v[i] += (0.5 * dt) * a[i];
         if (heat.on) heat.kick(i);
         const Real k = ParticleShiftingLind2012::factor(k_full, norm(grad_c[i]), cap);
         v[i] -= k * dv[i];
-        if (dH) heat.add(i, -k * dH[i]);
         x[i] += dt * v[i] - k * grad_c[i];
         s.wrap_periodic(x[i]);
         moved2 = std::max(moved2, s.moved2(i));
@@ -460,10 +459,6 @@ class WcsphHuAdams2006 {
       H[i] += amount * dHdt[i];
       T[i] = H[i] * inv_c[phase[i]];
     }
-    SPHASE_INLINE void add(std::size_t i, Real dh) const {  // the shift's enthalpy change
-      H[i] += dh;
-      T[i] = H[i] * inv_c[phase[i]];
-    }
   };
   HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
@@ -496,7 +491,7 @@ class WcsphHuAdams2006 {
     else state.prepare(ctx);
     wall.prepare(s.walls.size(), 1);
     heat.prepare(ctx);
-    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, t_ref_, k_.data(), eta2_};
+    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_};
     WallSet<D>& w = s.walls;
     const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
     const std::tuple<Conduction> heat_terms{make_term<Conduction>(s.cfg)};
@@ -607,7 +602,7 @@ class WcsphHuAdams2006 {
     const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
     const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const auto wall_term = [&] {
-      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, t_ref_, k_.data(), eta2_};
+      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_};
       else return WallExtrapolation{nph > 1};
     }();
     FluidSet<D>& f = s.fluid;
@@ -616,6 +611,8 @@ class WcsphHuAdams2006 {
     const TaitEos* eos = eos_.data();
     const Real weight = weight_, t_ref = t_ref_;
     const Real* beta_b = beta_boussinesq_.data();
+    const Real* rho_bal = rho_balanced_.data();
+    const bool split = reference_density_ && !s.cfg.heat.weight;
     #pragma omp parallel
     {
       if (summation) {
@@ -660,7 +657,11 @@ class WcsphHuAdams2006 {
       });
       force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
         if constexpr (heat) {
-          const Real buoyancy = BoussinesqBuoyancy::factor(weight, beta_b[f.phase[i]], f.T[i], t_ref);  // 1 without Boussinesq
+          // Boussinesq: 1 − β (T − T_ref) (or without the weight −β (T − T_ref)); non-Boussinesq:
+          // 1, or 1 − ρ0/ρ where the weight of ρ0 is split off with its hydrostatic pressure.
+          const std::int32_t ph = f.phase[i];
+          const Real buoyancy = split ? ThermalReferenceDensitySzewc2011::body_factor(rho_bal[ph], f.rho[i])
+                                      : BoussinesqBuoyancy::factor(weight, beta_b[ph], f.T[i], t_ref);
           f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * body - damping * f.v[i];
           f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i];
         } else {
@@ -670,7 +671,6 @@ class WcsphHuAdams2006 {
           const VecD grad_c = sum.template get<sum::concentration_gradient>();
           f.shift[i] = grad_c;
           f.shift_dv[i] = sum.template get<sum::velocity_gradient>().along(grad_c);
-          if constexpr (heat) f.shift_dH[i] = dot(grad_c, sum.template get<sum::enthalpy_gradient>());
         }
       });
     }
@@ -715,8 +715,6 @@ class WcsphHuAdams2006 {
       return CapillaryStress{sigma_};
     } else if constexpr (std::is_same_v<T, Shifting>) {
       return Shifting{};
-    } else if constexpr (std::is_same_v<T, ShiftingHeat>) {
-      return ShiftingHeat{heat_capacity_.data()};
     } else {
       static_assert(std::is_same_v<T, Conduction>);
       return Conduction{k_pair_.data(), k_.data(), nph, eta2_, volume_scale2_};
@@ -795,6 +793,7 @@ class WcsphHuAdams2006 {
   // Heat transfer.
   std::vector<Real> k_, k_pair_, inv_c_, heat_capacity_;  // conductivity, harmonic mean per phase pair, 1/c, c
   std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
+  std::vector<Real> rho_balanced_;  // per phase: ρ0 where its weight is split off (non-Boussinesq, no weight), else 0
   Real weight_ = 1, t_ref_ = 0;
   Real volume_scale2_ = 1;  // s0² of the conduction term (lattice_kernel_sum squared)
   bool reference_density_ = false;

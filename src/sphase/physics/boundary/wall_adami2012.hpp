@@ -69,7 +69,9 @@ struct WallAdami2012 {
 
   /// The same with heat transfer. The body force on each fluid particle is g φ_f with the
   /// Boussinesq factor φ_f = w − β (T_f − T_ref) (physics/buoyancy/boussinesq.hpp; φ = 1 with
-  /// the weight and no Boussinesq term), so the weight term becomes g · Σ_f ρ_f φ_f r_wf W_wf;
+  /// the weight and no Boussinesq term), less ρ_bal/ρ_f where the weight of the reference density
+  /// ρ_bal is split off (physics/buoyancy/thermal_reference_density_szewc2011.hpp), so the weight
+  /// term becomes g · Σ_f ρ_f φ_f r_wf W_wf with ρ_f φ_f = ρ_f (w − β (T_f − T_ref)) − ρ_bal;
   /// and slot 0 also sums the weights of the wall temperature on adiabatic and fixed-flux sides
   /// (physics/heat/conduction_cleary_monaghan1999.hpp): Σ_f ω_wf T_f and Σ_f ω_wf.
   struct ThermalAccumulator : Accumulator {
@@ -89,6 +91,7 @@ struct WallAdami2012 {
     bool per_phase;
     const Real* beta;  // per phase, 0 without the Boussinesq term [1/K]
     Real weight;       // 1, or 0 where the uniform weight is left out [-]
+    const Real* rho_balanced;  // per phase, the density whose weight is split off (else 0) [kg/m³]
     Real t_ref;        // [K]
     const Real* k;     // conductivity per phase [W/(m K)]
     Real eta2;         // (0.01 h)² [m²]
@@ -98,7 +101,8 @@ struct WallAdami2012 {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
       const Real T = f.template get<fluid_field::T>(i);
       const Real phi = weight - beta[ph] * (T - t_ref);
-      return {f.template get<fluid_field::p>(i), f.template get<fluid_field::rho>(i) * phi, f.template get<fluid_field::v>(i),
+      const Real rho = f.template get<fluid_field::rho>(i);
+      return {f.template get<fluid_field::p>(i), rho * phi - rho_balanced[ph], f.template get<fluid_field::v>(i),
               1 + static_cast<std::size_t>(ph), T, k[ph] * f.template get<fluid_field::vol>(i)};
     }
     SPHASE_INLINE void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {

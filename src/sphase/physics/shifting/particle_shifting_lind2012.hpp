@@ -8,15 +8,23 @@
 // move by δr on top of their velocity, which keeps them from the disordered arrangements of a
 // weakly compressible fluid at a low background pressure: on those, the noise of the pair
 // forces carries momentum across a shear flow like an extra viscosity (a buoyant flow between
-// differentially heated plates came out 5-8 % too slow, docs/validation.md). The fields then
-// follow the shifted particle to first order (Lind et al. eq. 13), φ_a += δr_a · ∇φ_a, with
-//   ∇φ_a = Σ_b V_b (φ_b − φ_a) ∇_a W_ab
-// for the velocity (φ = each component) and, with heat transfer, the specific enthalpy
-// (wall particles: the ghost velocity of no-slip walls, none on free-slip ones; the enthalpy
-// c_a T_w of the wall temperature). This term only sums ∇C, the velocity gradient and the
-// enthalpy gradient; the integrator scales δr with D and applies it in its drift.
-// Shifting neither conserves momentum nor heat exactly (the corrections are interpolations).
-// Units: V [m^D], ∇W [1/m^(D+1)] → ∇C [1/m]; ∇u [1/s]; ∇H [J/(kg m)]; D [m²].
+// differentially heated plates came out 5-8 % too slow, docs/validation.md). The velocity then
+// follows the shifted particle to first order (Lind et al. eq. 13), u_a += δr_a · ∇u_a, with
+//   ∇u_a = Σ_b V_b (u_b − u_a) ⊗ ∇_a W_ab
+// (wall particles: the ghost velocity of no-slip walls, none on free-slip ones). A wall particle
+// enters both sums with the volume V_a of the fluid particle, as the mirror of the fluid next to
+// it: with the wall's own lattice volume, a fluid whose volume follows its temperature (the
+// non-Boussinesq form, 5 % larger next to a hot wall and 5 % smaller next to a cold one at
+// β ΔT = 0.1) sees a concentration step at the wall and is pushed steadily along the
+// temperature gradient.
+// The enthalpy is not corrected: each particle carries its own heat through the shift, so the
+// total heat Σ m H is conserved exactly. The first-order correction H_a += δr_a · ∇H_a adds
+// heat wherever the shift has a steady part along ∇H (Σ m δr·∇H ≠ 0): in the heated cavity the
+// two walls' heat then disagreed by 4 % (non-Boussinesq, whose volumes vary with T) and the
+// Boussinesq Nu_max came out 4.9 % high against 3.4 % without it (docs/validation.md).
+// This term only sums ∇C and the velocity gradient; the integrator scales δr with D and applies
+// it in its drift. The velocity correction does not conserve momentum exactly (it interpolates).
+// Units: V [m^D], ∇W [1/m^(D+1)] → ∇C [1/m]; ∇u [1/s]; D [m²].
 #include <array>
 #include <cstdint>
 
@@ -45,8 +53,6 @@ namespace sum {
 struct concentration_gradient { template <int D> using type = Vec<D>; static constexpr std::string_view name = "concentration_gradient"; };
 /// Σ_b V_b (u_b − u_a) ⊗ ∇_a W_ab, row k the derivative along axis k [1/s].
 struct velocity_gradient { template <int D> using type = Tensor<D>; static constexpr std::string_view name = "velocity_gradient"; };
-/// Σ_b V_b (H_b − H_a) ∇_a W_ab [J/(kg m)].
-struct enthalpy_gradient { template <int D> using type = Vec<D>; static constexpr std::string_view name = "enthalpy_gradient"; };
 }  // namespace sum
 
 struct ParticleShiftingLind2012 {
@@ -61,17 +67,14 @@ struct ParticleShiftingLind2012 {
   /// D = A h U Δt [m²].
   SPHASE_INLINE static Real coefficient(Real a, Real h, Real speed, Real dt) { return a * h * speed * dt; }
   /// The factor k of δr = −k ∇C for a particle: D, or less where |δr| would exceed cap (the
-  /// velocity and enthalpy corrections take the same k: the fields follow the limited shift).
+  /// velocity correction takes the same k: the velocity follows the limited shift).
   SPHASE_INLINE static Real factor(Real d, Real grad_c_norm, Real cap) { return d * grad_c_norm > cap ? cap / grad_c_norm : d; }
 
-  /// Pair-loop term (joins the force pass). Heat: also the enthalpy gradient.
-  template <int D, bool Heat>
-  struct Term;
-
+  /// Pair-loop term (joins the force pass).
   template <int D>
-  struct Term<D, false> {
+  struct Term {
     using reads = FieldList<fluid_field::v, fluid_field::vol>;
-    using wall_reads = FieldList<wall_field::v_ghost, wall_field::vol, wall_field::no_slip>;
+    using wall_reads = FieldList<wall_field::v_ghost, wall_field::no_slip>;
     using sums = SumList<sum::concentration_gradient, sum::velocity_gradient>;
 
     struct Particle { Vec<D> v; Real vol; };
@@ -86,37 +89,9 @@ struct ParticleShiftingLind2012 {
     }
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k,
                                           const PairGeometry<D>& g) const {
-      const Vec<D> vgw = w.template get<wall_field::vol>(k) * g.grad();
+      const Vec<D> vgw = a.vol * g.grad();  // the wall as the mirror of particle a
       const Real no_slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;  // free-slip walls: no velocity
       return Sums<D, sums>(vgw, outer(Vec<D>(no_slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw));
-    }
-  };
-
-  template <int D>
-  struct Term<D, true> {
-    using reads = FieldList<fluid_field::v, fluid_field::vol, fluid_field::H, fluid_field::phase>;
-    using wall_reads = FieldList<wall_field::v_ghost, wall_field::vol, wall_field::no_slip, wall_field::T>;
-    using sums = SumList<sum::concentration_gradient, sum::velocity_gradient, sum::enthalpy_gradient>;
-    const Real* heat_capacity;  // per phase [J/(kg K)]
-
-    struct Particle { Vec<D> v; Real vol, H, c; };
-    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
-      return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::H>(i),
-              heat_capacity[f.template get<fluid_field::phase>(i)]};
-    }
-    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
-      const Vec<D> gw = g.grad();
-      const Vec<D> du = b.v - a.v;
-      const Real dh = b.H - a.H;
-      return {Sums<D, sums>(b.vol * gw, outer(du, Vec<D>(b.vol * gw)), (dh * b.vol) * gw),
-              Sums<D, sums>(-a.vol * gw, outer(du, Vec<D>(a.vol * gw)), (dh * a.vol) * gw)};
-    }
-    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k,
-                                          const PairGeometry<D>& g) const {
-      const Vec<D> vgw = w.template get<wall_field::vol>(k) * g.grad();
-      const Real no_slip = w.template get<wall_field::no_slip>(k) ? 1 : 0;  // free-slip walls: no velocity
-      return Sums<D, sums>(vgw, outer(Vec<D>(no_slip * (w.template get<wall_field::v_ghost>(k) - a.v)), vgw),
-                           (a.c * w.template get<wall_field::T>(k) - a.H) * vgw);
     }
   };
 };
