@@ -55,8 +55,9 @@ namespace sphase {
   X(v_ghost, VecD, "m/s", "ghost_velocity", "velocity used in the viscous term (no-slip: 2 v_wall - extrapolated fluid velocity)") \
   X(no_slip, std::int32_t, "-", "no_slip", "1: no-slip wall, 0: free-slip wall")                 \
   /* heat transfer */                                                                            \
-  X(T, Real, "K", "temperature", "wall temperature: fixed, or on adiabatic and fixed-flux sides the exchange-weighted fluid temperature") \
+  X(T, Real, "K", "temperature", "wall temperature: fixed-temperature sides the continuation through the wall, adiabatic and fixed-flux sides the fluid temperature at the mirror image plus the side's balancing offset") \
   X(q, Real, "W/m^2", "heat_flux", "heat flux into the fluid (fixed-flux sides)")               \
+  X(conductivity, Real, "W/(m K)", "", "conductivity of the fluid at the mirror image (the exchange takes its harmonic mean with the fluid particle's)") \
   X(n_in, VecD, "-", "", "unit normal of the wall side into the fluid")                          \
   X(thermal_side, std::int32_t, "-", "", "side whose thermal condition the particle carries: 2 axis + (0 min, 1 max); -1 none") \
   /* projection schemes */                                                                     \

@@ -31,7 +31,7 @@ std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, co
       Real wv, fv;
       kernel.value_and_derivative_over_r(std::sqrt(r2), wv, fv);
       const Vec<D> r = -r_wa;  // r_aw
-      const Real ka = k[static_cast<std::size_t>(f.phase[a])];
+      const Real ka = ConductionClearyMonaghan1999::pair_conductivity(k[static_cast<std::size_t>(f.phase[a])], w.conductivity[kw]);
       const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
                         2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
       sum -= volume_scale2 * q_aw;

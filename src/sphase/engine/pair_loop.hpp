@@ -365,7 +365,7 @@ class PairPass {
 };
 
 /// A scatter from the fluid side over the kept fluid–wall pairs into per-wall accumulators of
-/// `Term::Accumulator`, `slots` of them per wall particle: term.scatter(a, g, slot_of_wall(w))
+/// `Term::Accumulator`, `slots` of them per wall particle: term.scatter(a, w, g, slot_of_wall(w))
 /// per pair, then, per wall particle, the threads' accumulators merged in thread order and
 /// finish(w, merged slots).
 template <int D, class Term>
@@ -398,7 +398,7 @@ class WallScatterPass {
       for (std::size_t k = b0; k < e0; ++k) {
         const std::uint32_t w = kept.wall_j[k];
         const Vec<D> r = box.min_image(xi - xw[w]);
-        term.scatter(pa, PairGeometry<D>{r, norm2(r), kept.wall_w[k], kept.wall_f[k]}, &mine[w * slots]);
+        term.scatter(pa, w, PairGeometry<D>{r, norm2(r), kept.wall_w[k], kept.wall_f[k]}, &mine[w * slots]);
       }
       np += e0 - b0;
     }

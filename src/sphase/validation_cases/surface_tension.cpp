@@ -135,7 +135,77 @@ Extremum extremum(const std::vector<double>& t, const std::vector<double>& v, bo
   return e;
 }
 
+// Σ m per phase in particle-id order (independent of the storage order, so "exact" is bit for bit).
+template <int D>
+std::vector<double> phase_mass_by_id(const FluidSet<D>& f, std::size_t phases) {
+  std::vector<double> m(f.size());
+  std::vector<std::int32_t> ph(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    m[static_cast<std::size_t>(f.id[i])] = f.mass[i];
+    ph[static_cast<std::size_t>(f.id[i])] = f.phase[i];
+  }
+  std::vector<double> out(phases, 0);
+  for (std::size_t k = 0; k < m.size(); ++k) out[static_cast<std::size_t>(ph[k])] += m[k];
+  return out;
+}
+
 }  // namespace
+
+std::vector<Check> rising_bubble_paper(const std::string& case_name, const fs::path& output,
+                                       const std::vector<std::string>& sets) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.phases.size() == 2, "the rising-bubble validation expects a 2-D case of two phases");
+  const std::size_t gas = static_cast<std::size_t>(cfg.regions.back().phase), liquid = 1 - gas;  // the bubble: the last region
+  const std::string gas_name = cfg.phases[gas].name;
+  struct Outcome {
+    RunResult rr;
+    std::vector<double> m0, m1;
+    double t_end = 0, volume_ratio = 0, eos_ratio = 0, p0 = 0, p1 = 0;
+  };
+  const Outcome o = dispatch(cfg, [&]<int D, class K>() -> Outcome {
+    CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    Outcome out;
+    out.m0 = phase_mass_by_id(s.fluid(), cfg.phases.size());
+    RunOptions opt{output, false, true, lc.resolved_toml};
+    Runner<D, K> runner(s, opt);
+    out.rr = runner.run();
+    out.m1 = phase_mass_by_id(s.fluid(), cfg.phases.size());
+    out.t_end = s.time();
+    // The gas's volume against its equation of state: V1/V0 = ρ(p0)/ρ(p1) with the mean interior
+    // pressure of the bubble at the start and at the end (it expands as the hydrostatic pressure
+    // around it falls).
+    const auto d = read_columns(output / "diagnostics.csv", {"volume_" + gas_name, "interior_pressure_" + gas_name});
+    out.p0 = d[1].front();
+    out.p1 = d[1].back();
+    out.volume_ratio = d[0].back() / d[0].front();
+    const TaitEos& e = s.eos()[gas];
+    out.eos_ratio = e.density(out.p0) / e.density(out.p1);
+    return out;
+  });
+  const auto d = read_columns(output / "diagnostics.csv",
+                              {"time", "centroid_y_" + gas_name, "velocity_y_" + gas_name, "circularity", "mixed_fraction"});
+  std::printf("%s: %zu fluid particles (dx = %.5g), %.3g fluid particle-steps/s, %ld steps, %.3g s; bubble phase '%s'\n",
+              case_name.c_str(), o.rr.fluid_particles, cfg.dx, o.rr.particle_steps_per_second, o.rr.steps, o.rr.wall_seconds,
+              gas_name.c_str());
+  std::printf("%s: t, centroid y, rise velocity, circularity, mixed fraction:", case_name.c_str());
+  for (double t = 0; t <= cfg.t_end + 1e-9; t += 1) {
+    std::size_t k = 0;
+    while (k + 1 < d[0].size() && d[0][k] < t - 1e-9) ++k;
+    std::printf(" (%.3g, %.4f, %.4f, %.4f, %.4f)", d[0][k], d[1][k], d[2][k], d[3][k], d[4][k]);
+  }
+  std::printf("\n%s: gas volume ratio %.5f, from its equation of state %.5f (interior pressure %.5g -> %.5g)\n", case_name.c_str(),
+              o.volume_ratio, o.eos_ratio, o.p0, o.p1);
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "rising_bubble_paper.py";
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\" " + gas_name;
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else std::printf("sphase: plot written to %s\n", (output / "rising_bubble_paper.png").string().c_str());
+  return {{"reached_end_time", o.t_end, cfg.t_end, 1e-9, true},
+          {"liquid_mass_change", o.m1[liquid] - o.m0[liquid], 0.0, 0.0, false},
+          {"gas_mass_change", o.m1[gas] - o.m0[gas], 0.0, 0.0, false},
+          {"gas_volume_ratio_vs_eos", o.volume_ratio, o.eos_ratio, 0.01, true}};
+}
+
 
 std::vector<Check> hysing_case1(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets) {
   const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);

@@ -1,6 +1,6 @@
 #pragma once
-// Surface-tension validations (validations.cpp lists them): the square-to-circle droplet and the
-// rising bubble of Hysing et al. (2009).
+// Interface validations (validations.cpp lists them): the square-to-circle droplet, the rising
+// bubble of Hysing et al. (2009) and the paper's air bubble in water.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,5 +21,12 @@ std::vector<Check> square_droplet(const std::string& case_name, const std::files
 /// diagnostics.csv; the targets of REFERENCES: values within 2 %, times within 5 %.
 std::vector<Check> hysing_case1(const std::string& case_name, const std::filesystem::path& output,
                                 const std::vector<std::string>& sets);
+
+/// The paper's air bubble in water (Fig. 3, case `case_name`): run to the case's end time without
+/// instability, the mass of each phase exact, the gas volume against its equation of state at the
+/// bubble's interior pressure (within 1 %); the centroid, rise velocity, circularity and
+/// micro-mixing are printed and plotted with the colour-0.5 contours at t = 0, 1, 2, ...
+std::vector<Check> rising_bubble_paper(const std::string& case_name, const std::filesystem::path& output,
+                                       const std::vector<std::string>& sets);
 
 }  // namespace sphase::validation

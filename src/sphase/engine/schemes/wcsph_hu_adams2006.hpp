@@ -117,7 +117,7 @@ class WcsphHuAdams2006 {
     using namespace wall_field;
     const FieldMask all = WallSet<D>::all_fields & ~FieldList<gauge, correction>::mask;  // projection schemes only
     if (cfg.heat.enabled) return all;
-    return all & ~FieldList<T, q, n_in, thermal_side>::mask;
+    return all & ~FieldList<T, q, conductivity, n_in, thermal_side>::mask;
   }
 
   /// Fields read by each pass of a step (density, walls, forces) that an earlier stage of the
@@ -437,7 +437,11 @@ class WcsphHuAdams2006 {
   // force pass then gives the acceleration of every other force.
   template <bool Projection = false>
   void run_passes(System& s) {
-    if (s.cfg.heat.enabled) set_wall_temperatures(s, s.time);
+    if (s.cfg.heat.enabled) {
+      exchange_t_.resize(s.walls.size());
+      exchange_.resize(s.walls.size());
+      set_wall_temperatures(s, s.time);
+    }
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
       if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
       else if constexpr (Projection) {
@@ -491,8 +495,8 @@ class WcsphHuAdams2006 {
     else state.prepare(ctx);
     wall.prepare(s.walls.size(), 1);
     heat.prepare(ctx);
-    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_};
-    WallSet<D>& w = s.walls;
+    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
+                                             s.walls.conductivity.data()};
     const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
     const std::tuple<Conduction> heat_terms{make_term<Conduction>(s.cfg)};
     FluidSet<D>& f = s.fluid;
@@ -504,20 +508,23 @@ class WcsphHuAdams2006 {
       } else {
         state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) { f.vol[i] = f.mass[i] / f.rho[i]; });
       }
-      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) {
-        if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) w.T[k] = acc[0].temperature();
-      });
+      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) { keep_exchange_sums(k, acc[0]); });
+      #pragma omp single
+      balance_wall_temperatures(s);
       heat.run(ctx, heat_terms, [&](std::size_t i, const auto& sum) { f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i]; });
     }
     s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + heat.pairs();
   }
 
-  // Wall temperatures of the fixed-temperature sides at time t: the continuation of the fluid's
-  // temperature through the wall that is exact for a linear profile. T_s is the side's
-  // temperature at the wall point nearest the particle, x_m the particle's mirror image in the
-  // wall and T̃ the fluid temperature there by Shepard interpolation. T̃ is exact for a linear
-  // profile at the centroid x̄ of its weights, which the one-sided support near the wall puts
-  // deeper into the fluid than x_m, so the profile is extrapolated from there:
+  // Wall temperatures and conductivities at time t, before the passes. Every wall particle is a
+  // ghost of the fluid at its mirror image x_m in the wall and takes the conductivity of the
+  // fluid particle nearest x_m (so that a pair across a material interface next to the wall
+  // takes the harmonic mean, physics/heat/conduction_cleary_monaghan1999.hpp).
+  // Fixed-temperature sides: the continuation of the fluid's temperature through the wall that
+  // is exact for a linear profile. T_s is the side's temperature at the wall point nearest the
+  // particle and T̃ the fluid temperature at x_m by Shepard interpolation. T̃ is exact for a
+  // linear profile at the centroid x̄ of its weights, which the one-sided support near the wall
+  // puts deeper into the fluid than x_m, so the profile is extrapolated from there:
   //   T_w = T_s − (T̃ − T_s) d_w / d_x̄,  d the distances from the wall surface
   // (the plain odd continuation 2 T_s − T̃(x_m) where x̄ is closer to the wall than d_w/4, which
   // does not occur on a wall with full layers). The fluid next to the wall then feels T_s at
@@ -526,6 +533,9 @@ class WcsphHuAdams2006 {
   // conduction layer an interior gradient 1.1 % (h = 1.5 dx, 60 × 30) too steep, and the heated
   // cavity a Nusselt number that grew away from the reference under refinement
   // (docs/validation.md).
+  // Adiabatic and fixed-flux sides: the even continuation T_m, the temperature of the fluid
+  // particle nearest x_m (on the lattice the mirror of a wall particle is a fluid particle), to
+  // which balance_wall_temperatures adds the side's offset after the wall pass.
   void set_wall_temperatures(System& s, Real t) const {
     WallSet<D>& w = s.walls;
     const FluidSet<D>& f = s.fluid;
@@ -534,8 +544,8 @@ class WcsphHuAdams2006 {
     const std::size_t nw = w.size();
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
+      if (w.thermal_side[k] < 0) continue;
       const auto side = static_cast<std::size_t>(w.thermal_side[k]);
-      if (!fixed_temperature_[side]) continue;
       std::array<double, D + 1> at{};
       VecD xm = w.x[k];
       for (int d = 0; d < D; ++d) {
@@ -545,8 +555,8 @@ class WcsphHuAdams2006 {
         else if (w.x[k][d] > hi) xm[d] = 2 * hi - w.x[k][d];
       }
       at[D] = t;
-      const Real t_s = wall_temperature_[side](std::span<const double>(at.data(), at.size()));
-      Real num = 0, den = 0, off = 0;
+      Real num = 0, den = 0, off = 0, nearest2 = std::numeric_limits<Real>::infinity(), t_near = w.T[k];
+      std::int32_t phase_near = -1;
       const int axis = static_cast<int>(side / 2);
       if (s.lists_built)
         s.fluid_cells.for_each_neighbor(xm, f.x, support, [&](std::uint32_t b, const VecD& r, Real r2) {
@@ -554,13 +564,53 @@ class WcsphHuAdams2006 {
           num += wv * f.T[b];
           den += wv;
           off += wv * r[axis];  // r = x_m − x_b
+          if (r2 < nearest2) {
+            nearest2 = r2;
+            t_near = f.T[b];
+            phase_near = f.phase[b];
+          }
         });
+      if (phase_near >= 0) w.conductivity[k] = k_[static_cast<std::size_t>(phase_near)];
+      else if (w.conductivity[k] <= 0) w.conductivity[k] = k_.front();
+      if (!fixed_temperature_[side]) {
+        w.T[k] = t_near;
+        continue;
+      }
+      const Real t_s = wall_temperature_[side](std::span<const double>(at.data(), at.size()));
       if (den <= 0) { w.T[k] = t_s; continue; }
       // The Shepard mean is exact for a linear profile at the neighbours' centroid x̄, which a
       // one-sided support puts deeper into the fluid than x_m: extrapolate from there.
       const Real depth = std::abs(w.x[k][axis] - (side % 2 == 0 ? cfg.domain_min[axis] : cfg.domain_max[axis]));
       const Real centroid = depth - (side % 2 == 0 ? 1 : -1) * off / den;  // distance of x̄ from the wall
       w.T[k] = centroid > 0.25 * depth ? t_s - (num / den - t_s) * depth / centroid : 2 * t_s - num / den;
+    }
+  }
+
+  // The wall pass's exchange sums of wall particle k, Σ_a ω_aw T_a and Σ_a ω_aw.
+  template <class Acc>
+  SPHASE_INLINE void keep_exchange_sums(std::size_t k, const Acc& acc) {
+    exchange_t_[k] = acc.sum_omega_t;
+    exchange_[k] = acc.sum_omega;
+  }
+
+  // Adiabatic and fixed-flux sides: T_w = T_m + δ with one offset per side,
+  //   δ = Σ_w V_w (Σ_a ω_aw T_a − T_m,w Σ_a ω_aw) / Σ_w V_w Σ_a ω_aw,
+  // so that no heat crosses the side by the temperature pairs (the fixed flux adds its own).
+  // Serial over the wall particles in storage order, so the result does not depend on threads.
+  void balance_wall_temperatures(System& s) {
+    WallSet<D>& w = s.walls;
+    std::array<Real, 6> num{}, den{};
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (w.thermal_side[k] < 0) continue;
+      const auto side = static_cast<std::size_t>(w.thermal_side[k]);
+      if (fixed_temperature_[side]) continue;
+      num[side] += w.vol[k] * (exchange_t_[k] - w.T[k] * exchange_[k]);
+      den[side] += w.vol[k] * exchange_[k];
+    }
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (w.thermal_side[k] < 0) continue;
+      const auto side = static_cast<std::size_t>(w.thermal_side[k]);
+      if (!fixed_temperature_[side] && den[side] != 0) w.T[k] += num[side] / den[side];
     }
   }
 
@@ -602,7 +652,8 @@ class WcsphHuAdams2006 {
     const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
     const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const auto wall_term = [&] {
-      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_};
+      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
+                                                          s.walls.conductivity.data()};
       else return WallExtrapolation{nph > 1};
     }();
     FluidSet<D>& f = s.fluid;
@@ -652,9 +703,12 @@ class WcsphHuAdams2006 {
         for (std::size_t q = 0; q < nph; ++q)
           pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
         w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
-        if constexpr (heat)
-          if (!fixed_temperature_[static_cast<std::size_t>(w.thermal_side[k])]) w.T[k] = acc[0].temperature();
+        if constexpr (heat) keep_exchange_sums(k, acc[0]);
       });
+      if constexpr (heat) {
+        #pragma omp single
+        balance_wall_temperatures(s);
+      }
       force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
         if constexpr (heat) {
           // Boussinesq: 1 − β (T − T_ref) (or without the weight −β (T − T_ref)); non-Boussinesq:
@@ -800,6 +854,7 @@ class WcsphHuAdams2006 {
   Real diffusion_time_ = std::numeric_limits<Real>::infinity();  // min over phases of ρ c / k [s/m²]
   std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)
   std::vector<char> fixed_temperature_;  // per side: a fixed temperature (else T_w from the fluid)
+  std::vector<Real> exchange_t_, exchange_;  // per wall particle, Σ_a ω_aw T_a and Σ_a ω_aw of the last wall pass
 };
 
 }  // namespace sphase

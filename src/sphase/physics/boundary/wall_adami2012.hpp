@@ -9,6 +9,7 @@
 
 #include "sphase/core/pair_term.hpp"
 #include "sphase/core/simulation_config.hpp"
+#include "sphase/physics/heat/conduction_cleary_monaghan1999.hpp"
 
 namespace sphase {
 
@@ -60,7 +61,7 @@ struct WallAdami2012 {
               1 + static_cast<std::size_t>(f.template get<fluid_field::phase>(i))};
     }
     /// g is the pair geometry from the fluid side (r = r_f − r_w): r_wf = −r.
-    SPHASE_INLINE void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
+    SPHASE_INLINE void scatter(const Particle& a, std::uint32_t, const PairGeometry<D>& g, Accumulator* wall_slots) const {
       const Vec<D> r_wf = -g.r;
       wall_slots[0].add(g.w, a.p, a.rho, r_wf, a.v);
       if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho, r_wf, a.v);
@@ -72,8 +73,9 @@ struct WallAdami2012 {
   /// the weight and no Boussinesq term), less ρ_bal/ρ_f where the weight of the reference density
   /// ρ_bal is split off (physics/buoyancy/thermal_reference_density_szewc2011.hpp), so the weight
   /// term becomes g · Σ_f ρ_f φ_f r_wf W_wf with ρ_f φ_f = ρ_f (w − β (T_f − T_ref)) − ρ_bal;
-  /// and slot 0 also sums the weights of the wall temperature on adiabatic and fixed-flux sides
-  /// (physics/heat/conduction_cleary_monaghan1999.hpp): Σ_f ω_wf T_f and Σ_f ω_wf.
+  /// and slot 0 also sums the exchange weights of the wall particle (physics/heat/
+  /// conduction_cleary_monaghan1999.hpp): Σ_f ω_wf T_f and Σ_f ω_wf, from which the adiabatic and
+  /// fixed-flux sides take the offset that balances their heat.
   struct ThermalAccumulator : Accumulator {
     Real sum_omega_t = 0, sum_omega = 0;
     void merge(const ThermalAccumulator& o) {
@@ -81,8 +83,6 @@ struct WallAdami2012 {
       sum_omega_t += o.sum_omega_t;
       sum_omega += o.sum_omega;
     }
-    /// Mean fluid temperature weighted by the exchange weights (0 without fluid neighbours).
-    Real temperature() const { return sum_omega != 0 ? sum_omega_t / sum_omega : 0; }
   };
   struct ThermalTerm {
     using Accumulator = ThermalAccumulator;
@@ -95,21 +95,24 @@ struct WallAdami2012 {
     Real t_ref;        // [K]
     const Real* k;     // conductivity per phase [W/(m K)]
     Real eta2;         // (0.01 h)² [m²]
+    const Real* wall_k;  // per wall particle, the conductivity it exchanges with (wall_field::conductivity) [W/(m K)]
 
-    struct Particle { Real p, rho_phi; Vec<D> v; std::size_t slot; Real T, k_vol; };
+    struct Particle { Real p, rho_phi; Vec<D> v; std::size_t slot; Real T, k, vol; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
       const Real T = f.template get<fluid_field::T>(i);
       const Real phi = weight - beta[ph] * (T - t_ref);
       const Real rho = f.template get<fluid_field::rho>(i);
       return {f.template get<fluid_field::p>(i), rho * phi - rho_balanced[ph], f.template get<fluid_field::v>(i),
-              1 + static_cast<std::size_t>(ph), T, k[ph] * f.template get<fluid_field::vol>(i)};
+              1 + static_cast<std::size_t>(ph), T, k[ph], f.template get<fluid_field::vol>(i)};
     }
-    SPHASE_INLINE void scatter(const Particle& a, const PairGeometry<D>& g, Accumulator* wall_slots) const {
+    SPHASE_INLINE void scatter(const Particle& a, std::uint32_t w, const PairGeometry<D>& g, Accumulator* wall_slots) const {
       const Vec<D> r_wf = -g.r;
       wall_slots[0].add(g.w, a.p, a.rho_phi, r_wf, a.v);
       if (per_phase) wall_slots[a.slot].add(g.w, a.p, a.rho_phi, r_wf, a.v);
-      const Real omega = a.k_vol * g.r2 * g.f / (g.r2 + eta2);  // ω_wf (conduction header)
+      // ω_wf = k̄ V_f (r·∇W)/(r² + η²) (conduction header), k̄ the pair's harmonic mean.
+      const Real omega = ConductionClearyMonaghan1999::wall_weight(
+          ConductionClearyMonaghan1999::pair_conductivity(a.k, wall_k[w]), a.vol, g.r2 * g.f, g.r2, eta2);
       wall_slots[0].sum_omega_t += omega * a.T;
       wall_slots[0].sum_omega += omega;
     }

@@ -12,14 +12,21 @@
 // conductivity comes out 0.987 k at h = 1.5 dx with the Wendland C2 kernel (s0 = 1.0051 and
 // the lattice's Laplacian sum 0.9974: a conduction layer's Nu was 0.987, docs/validation.md);
 // with it 0.9974 k. The heat stays antisymmetric in a, b.
-// Walls: every wall particle exchanges heat with its fluid neighbours by the same pair with
-// k_w = k_a (k̄ = k_a), at its temperature T_w:
-//   fixed temperature: T_w is the side's temperature (a number or an expression of x, t);
-//   adiabatic and fixed heat flux: T_w is the exchange-weighted mean of its fluid neighbours,
-//     T_w = Σ_a ω_aw T_a / Σ_a ω_aw,  ω_aw = k_a V_a (r_aw·∇W)/(r_aw² + η²),
-//     so that the wall particle's net exchange Σ_a Q_aw is zero (to round-off): no heat
-//     crosses the wall, while near-wall particles keep a full support (leaving the pairs out
-//     would truncate it and under-estimate the Laplacian along the wall). A fixed flux q (into
+// Walls: every wall particle w is a ghost of the fluid at its mirror image x_m in the wall. It
+// carries the conductivity k_w of the fluid particle nearest x_m and exchanges heat with its
+// fluid neighbours by the same pair with k̄ = 2 k_a k_w/(k_a + k_w), at its temperature T_w
+// (the engine sets T_w before the force pass, engine/schemes/wcsph_hu_adams2006.hpp):
+//   fixed temperature: the continuation of the fluid's temperature through the wall that is
+//     exact for a linear profile and takes the side's temperature at the surface;
+//   adiabatic and fixed heat flux: the even continuation, T_w = T_m + δ, T_m the temperature of
+//     the fluid particle nearest x_m (no gradient through the wall), and δ one offset per side,
+//     δ = Σ_w V_w Σ_a ω_aw (T_a − T_m,w) / Σ_w V_w Σ_a ω_aw,  ω_aw = k̄ V_a (r_aw·∇W)/(r_aw² + η²),
+//     so that the side's net exchange Σ_w Σ_a Q_aw is zero (to round-off): no heat crosses it,
+//     the near-wall particles keep a full support, and the profile along the wall is not
+//     smoothed (the earlier exchange-weighted mean of each wall particle's neighbours spread it
+//     along the wall: the wall layer conducted like extra fluid; docs/heat-transfer.md). The
+//     mirror's conductivity makes a pair across a material interface next to the wall take the
+//     harmonic mean as the fluid pairs do. A fixed flux q (into
 //     the fluid) then adds, per pair, the ghost gradient −q n/k_a continued through the wall:
 //     Q_aw += −2 V_a V_w q (n·r_aw) (r·∇W)/(r² + η²), n the side's normal into the fluid; over
 //     a flat wall these sum to q per unit wall area (∫ z ∂_z W dV = −1).
@@ -44,7 +51,7 @@ struct ConductionClearyMonaghan1999 {
     return s0 * s0;
   }
   /// Harmonic-mean conductivity k̄ = 2 k_a k_b/(k_a + k_b) [W/(m K)] (0 if both are 0).
-  static Real pair_conductivity(Real k_a, Real k_b) {
+  SPHASE_INLINE static Real pair_conductivity(Real k_a, Real k_b) {
     const Real s = k_a + k_b;
     return s > 0 ? 2 * k_a * k_b / s : 0;
   }
@@ -53,8 +60,8 @@ struct ConductionClearyMonaghan1999 {
     return 2 * k_ab * vol_a * vol_b * t_ab * r_dot_gradw / (r2 + eta2);
   }
 
-  /// Weight ω_aw = k_a V_a (r·∇W)/(r² + η²) of a fluid particle in its wall neighbour's mean
-  /// temperature on adiabatic and fixed-flux sides [W/(K m³)] (per unit depth in 2-D).
+  /// Exchange weight ω_aw = k̄ V_a (r·∇W)/(r² + η²) of a fluid particle and a wall particle, of
+  /// the adiabatic and fixed-flux sides' balancing offset [W/(K m³)] (per unit depth in 2-D).
   SPHASE_INLINE static Real wall_weight(Real k_a, Real vol_a, Real r_dot_gradw, Real r2, Real eta2) {
     return k_a * vol_a * r_dot_gradw / (r2 + eta2);
   }
@@ -64,7 +71,7 @@ struct ConductionClearyMonaghan1999 {
   template <int D>
   struct Term {
     using reads = FieldList<fluid_field::T, fluid_field::vol, fluid_field::phase>;
-    using wall_reads = FieldList<wall_field::T, wall_field::q, wall_field::n_in, wall_field::vol>;
+    using wall_reads = FieldList<wall_field::T, wall_field::q, wall_field::conductivity, wall_field::n_in, wall_field::vol>;
     using sums = SumList<sum::heat>;
     const Real* pair_k;  // [phase_a * phases + phase_b] harmonic-mean conductivity [W/(m K)]
     const Real* k;       // per phase [W/(m K)]
@@ -88,7 +95,8 @@ struct ConductionClearyMonaghan1999 {
       const Real t_aw = a.T - w.template get<wall_field::T>(kw);
       const Real flux = w.template get<wall_field::q>(kw) * dot(w.template get<wall_field::n_in>(kw), g.r);
       const Real vw = w.template get<wall_field::vol>(kw);
-      return Sums<D, sums>(volume_scale2 * (pair_heat(a.k, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
+      const Real k_aw = pair_conductivity(a.k, w.template get<wall_field::conductivity>(kw));
+      return Sums<D, sums>(volume_scale2 * (pair_heat(k_aw, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
                                             2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2)));
     }
   };
