@@ -610,7 +610,9 @@ class WcsphHuAdams2006 {
     for (std::size_t k = 0; k < w.size(); ++k) {
       if (w.thermal_side[k] < 0) continue;
       const auto side = static_cast<std::size_t>(w.thermal_side[k]);
-      if (!fixed_temperature_[side] && den[side] != 0) w.T[k] += num[side] / den[side];
+      // (A wall particle without fluid neighbours exchanges nothing: it keeps its temperature
+      // rather than gathering the offset step after step.)
+      if (!fixed_temperature_[side] && den[side] != 0 && exchange_[k] != 0) w.T[k] += num[side] / den[side];
     }
   }
 
