@@ -173,8 +173,10 @@ std::vector<Check> rising_bubble_paper(const std::string& case_name, const fs::p
     out.m1 = phase_mass_by_id(s.fluid(), cfg.phases.size());
     out.t_end = s.time();
     // The gas's volume against its equation of state: V1/V0 = ρ(p0)/ρ(p1) with the mean interior
-    // pressure of the bubble at the start and at the end (it expands as the hydrostatic pressure
-    // around it falls).
+    // pressure of the bubble at the start and at the end. Each particle's pressure comes from its
+    // own density, so this is a consistency check of the gas state: it fails when the gas near
+    // the interface is compressed apart from its interior (as the sharpness force at ε = 0.1
+    // does), not a test of the expansion physics against an outside reference.
     const auto d = read_columns(output / "diagnostics.csv", {"volume_" + gas_name, "interior_pressure_" + gas_name});
     out.p0 = d[1].front();
     out.p1 = d[1].back();

@@ -24,7 +24,7 @@ std::vector<Check> hysing_case1(const std::string& case_name, const std::filesys
 
 /// The paper's air bubble in water (Fig. 3, case `case_name`): run to the case's end time without
 /// instability, the mass of each phase exact, the gas volume against its equation of state at the
-/// bubble's interior pressure (within 1 %); the centroid, rise velocity, circularity and
+/// bubble's interior pressure (within 1 %: a consistency check of the gas state); the centroid, rise velocity, circularity and
 /// micro-mixing are printed and plotted with the colour-0.5 contours at t = 0, 1, 2, ...
 std::vector<Check> rising_bubble_paper(const std::string& case_name, const std::filesystem::path& output,
                                        const std::vector<std::string>& sets);

@@ -619,10 +619,15 @@ std::vector<Check> heat_slab(Context& ctx, const io::LoadedCase&) {
   // The error falls from 25 to 50, and at 100 stays below 1e-3: at a fixed h/dx the SPH
   // Laplacian keeps a relative error of a few 1e-3 on the lattice, which does not fall with
   // the spacing, and the homogeneous slab reaches it at 50 (6e-5, helped by a cancellation
-  // with the time-step error) and 100 (2e-4), so the error need not fall from 50 to 100.
+  // with the time-step error) and 100 (2e-4). Where the 50x50 error is above that floor
+  // (1e-3: the inhomogeneous slab) it must also fall from 50 to 100.
   checks.push_back({"max_error_falls_25_50", double(max_err[0] > max_err[1]), 1.0, 0.0, false});
   checks.push_back({"l2_error_falls_25_50", double(l2_err[0] > l2_err[1]), 1.0, 0.0, false});
   checks.push_back({"max_error_100x100", max_err[2], 0.0, 1e-3, false});
+  if (max_err[1] > 1e-3) {
+    checks.push_back({"max_error_falls_50_100", double(max_err[1] > max_err[2]), 1.0, 0.0, false});
+    checks.push_back({"l2_error_falls_50_100", double(l2_err[1] > l2_err[2]), 1.0, 0.0, false});
+  }
   return checks;
 }
 
@@ -1017,7 +1022,7 @@ const std::vector<Validation>& registry() {
        [](Context& c) { return square_droplet("cube_to_sphere", c.output, c.sets, 0.03); }},
       {"hysing_case1", "rising bubble of Hysing et al. (2009), test case 1: circularity, rise velocity, centroid vs MooNMD (2 %, times 5 %)",
        [](Context& c) { return hysing_case1("hysing_case1", c.output, c.sets); }},
-      {"rising_bubble_paper", "the paper's air bubble in water (Fig. 3): Re 1000, Eo 200, density ratio 1000; stable to t = 4, phase masses exact, gas volume by its EOS (1 %)",
+      {"rising_bubble_paper", "the paper's air bubble in water (Fig. 3): Re 1000, Eo 200, density ratio 1000; stable to t = 6, phase masses exact, gas volume consistent with its interior pressure (1 %)",
        [](Context& c) { return rising_bubble_paper("rising_bubble_paper", c.output, c.sets); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",
        dispatch_case("smoke_3d", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return smoke<D, K>(c, lc); })},
