@@ -20,6 +20,18 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 enable_language(C)  # FindHDF5 probes the library with the C compiler
 find_package(HDF5 REQUIRED COMPONENTS C)
+# hypre (Debian libhypre-dev, built on MPI) gives the BoomerAMG preconditioner of the projection
+# schemes' Poisson solves; without it that one method is reported as missing from the build.
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+find_library(HYPRE_LIBRARY NAMES HYPRE)
+find_package(MPI COMPONENTS C)
+if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_C_FOUND)
+  set(SPHASE_HAVE_HYPRE ON)
+  message(STATUS "hypre: ${HYPRE_LIBRARY} (BoomerAMG on)")
+else()
+  set(SPHASE_HAVE_HYPRE OFF)
+  message(STATUS "hypre not found: the bicgstab_boomeramg pressure solver is left out (scripts/install-deps.sh installs libhypre-dev)")
+endif()
 
 add_library(sphase_warnings INTERFACE)
 target_compile_options(sphase_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)

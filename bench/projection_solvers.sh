@@ -8,7 +8,7 @@ SPHASE=${1:?usage: $0 SPHASE [STEPS] [THREADS]}
 STEPS=${2:-20}
 THREADS=${3:-2}
 SCHEME=${SCHEME:-isph_gps}
-METHODS=${METHODS:-"bicgstab_ilut bicgstab_jacobi gmres_ilut sparse_lu"}
+METHODS=${METHODS:-"bicgstab_ilut bicgstab_jacobi gmres_ilut sparse_lu bicgstab_boomeramg"}
 run() {  # case resolution method
   "$SPHASE" bench "$1" --steps "$STEPS" --threads "$THREADS" --set scheme.name="$SCHEME" \
     --set particles.resolution="$2" --set scheme.pressure_solver.method="$3" 2>/dev/null |

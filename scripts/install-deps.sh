@@ -2,7 +2,7 @@
 # Installs the Debian packages sphase needs; does nothing when they are all present.
 set -euo pipefail
 pkgs=(g++ cmake make libtomlplusplus-dev libcli11-dev libeigen3-dev libhdf5-dev
-      libgtest-dev libbenchmark-dev python3-matplotlib python3-vtk9 python3-numpy)
+      libgtest-dev libbenchmark-dev libhypre-dev python3-matplotlib python3-vtk9 python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -71,6 +71,67 @@ TEST(SparseSolver, EveryMethodSolvesASmallSystem) {
   }
 }
 
+// The 5-point Laplacian of an m × m grid with Neumann sides and the diagonal raised by shift.
+linear::CsrMatrix laplacian_2d(int m, double shift) {
+  linear::CsrMatrix a;
+  a.rows = static_cast<std::size_t>(m * m);
+  a.row_start.push_back(0);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int row = i * m + j;
+      std::vector<int> nb;
+      if (i > 0) nb.push_back(row - m);
+      if (j > 0) nb.push_back(row - 1);
+      if (j < m - 1) nb.push_back(row + 1);
+      if (i < m - 1) nb.push_back(row + m);
+      a.col.push_back(row);
+      a.value.push_back(static_cast<double>(nb.size()) + shift);
+      for (int c : nb) { a.col.push_back(c); a.value.push_back(-1.0); }
+      a.row_start.push_back(static_cast<int>(a.col.size()));
+    }
+  return a;
+}
+
+TEST(SparseSolver, MultigridIterationsStayFewOnAFineGrid) {
+  if (!linear::method_available(linear::Method::BicgstabBoomeramg)) GTEST_SKIP() << "built without hypre";
+  // On a 160 × 160 grid the condition number is ~1e4 (shift 1e-3): Jacobi-preconditioned
+  // BiCGSTAB needs hundreds of iterations, one multigrid V-cycle per iteration a few.
+  const int m = 160;
+  linear::CsrMatrix a = laplacian_2d(m, 1e-3);
+  std::vector<double> exact(a.rows), b(a.rows);
+  for (std::size_t k = 0; k < a.rows; ++k) exact[k] = std::cos(0.05 * double(k % m)) * std::sin(0.03 * double(k / m)) + 1;
+  a.multiply(exact, b);
+  linear::Settings st;
+  st.tolerance = 1e-10;
+  st.max_iterations = 5000;
+  st.preconditioner_reuse = 2;
+  int iterations[2] = {0, 0};
+  for (auto method : {linear::Method::BicgstabBoomeramg, linear::Method::BicgstabJacobi}) {
+    st.method = method;
+    auto solver = linear::make_sparse_solver(st);
+    std::vector<double> x(a.rows, 0.0);
+    const linear::Report r = solver->solve(a, b, x);
+    EXPECT_TRUE(r.converged) << linear::method_name(method) << ": residual " << r.residual;
+    for (std::size_t k = 0; k < a.rows; k += 97) EXPECT_NEAR(x[k], exact[k], 1e-5) << linear::method_name(method);
+    iterations[method == linear::Method::BicgstabJacobi] = r.iterations;
+    if (method == linear::Method::BicgstabBoomeramg) {
+      // A second matrix of the same size (values changed by 1 %) with the first one's hierarchy.
+      for (double& v : a.value) v *= 1.01;
+      a.multiply(exact, b);
+      std::fill(x.begin(), x.end(), 0.0);
+      const linear::Report again = solver->solve(a, b, x);
+      EXPECT_FALSE(again.rebuilt);
+      EXPECT_TRUE(again.converged) << "reused hierarchy: residual " << again.residual;
+      EXPECT_LE(again.iterations, 20);
+      for (std::size_t k = 0; k < a.rows; k += 97) EXPECT_NEAR(x[k], exact[k], 1e-5);
+      for (double& v : a.value) v /= 1.01;
+      a.multiply(exact, b);
+    }
+  }
+  EXPECT_LE(iterations[0], 20);
+  EXPECT_GE(iterations[1], 5 * iterations[0]);
+}
+
 TEST(SparseSolver, NonConvergenceIsReported) {
   const linear::CsrMatrix a = laplacian_1d(400);
   std::vector<double> b(400, 1.0), x(400, 0.0);

@@ -31,6 +31,7 @@ struct ProjectionConfig {
   double ilut_drop = 1e-3;               // ILUT drop tolerance [-]
   int ilut_fill = 4;                     // ILUT fill factor [-]
   int preconditioner_reuse = 1;          // solves that may share one preconditioner (1: restarts are bit for bit)
+  double amg_strong_threshold = 0.25;    // BoomerAMG strength-of-connection threshold [-]
 };
 
 /// Most phases a case may define.

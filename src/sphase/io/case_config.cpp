@@ -534,15 +534,23 @@ SimulationConfig read_case(CaseDocument& doc) {
         if (sch->has(k)) sch->fail(k, "is used only by the projection schemes (scheme.name = \"isph_pps\" or \"isph_gps\")");
     } else {
       c.projection.density_correction = sch->boolean("density_correction", false);
+      c.projection.solver = std::string(linear::method_name(linear::default_method(c.dim)));
       if (auto ps = sch->optional_table("pressure_solver")) {
         std::vector<std::string> methods;
         for (auto m : linear::method_names()) methods.emplace_back(m);
-        c.projection.solver = ps->choice("method", methods, std::string("bicgstab_ilut"));
+        c.projection.solver = ps->choice("method", methods, c.projection.solver);
         c.projection.tolerance = ps->real("tolerance", 1e-8, {0.0, 0.1, true, false});
         c.projection.max_iterations = static_cast<int>(ps->integer("max_iterations", 1000, Range::between(1, 1000000)));
         c.projection.ilut_drop = ps->real("ilut_drop_tolerance", 1e-3, Range::between(0.0, 1.0));
         c.projection.ilut_fill = static_cast<int>(ps->integer("ilut_fill_factor", 4, Range::between(1, 100)));
         c.projection.preconditioner_reuse = static_cast<int>(ps->integer("preconditioner_reuse", 1, Range::between(1, 1000)));
+        if (!linear::method_available(*linear::parse_method(c.projection.solver)))
+          ps->fail("method", "\"" + c.projection.solver + "\" needs hypre, which this build of sphase was made without: install "
+                   "libhypre-dev (scripts/install-deps.sh) and rebuild, or choose another method");
+        if (c.projection.solver == "bicgstab_boomeramg")
+          c.projection.amg_strong_threshold = ps->real("amg_strong_threshold", 0.25, {0.0, 1.0, true, true});
+        else if (ps->has("amg_strong_threshold"))
+          ps->fail("amg_strong_threshold", "is used only with method = \"bicgstab_boomeramg\"");
       }
       if (c.density != DensityMethod::Summation)
         part.fail("density", "the projection schemes use the number-density summation (eq. 14): remove the key or set \"summation\"");

@@ -5,15 +5,21 @@
 #include <Eigen/SparseLU>
 #include <unsupported/Eigen/IterativeSolvers>
 
+#ifdef SPHASE_HAVE_HYPRE
+#include "sphase/linear/hypre_solver.hpp"
+#endif
+
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace sphase::linear {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kNames{"bicgstab_ilut", "bicgstab_jacobi", "gmres_ilut", "sparse_lu"};
+constexpr std::array<std::string_view, 5> kNames{"bicgstab_ilut", "bicgstab_jacobi", "gmres_ilut", "sparse_lu",
+                                                 "bicgstab_boomeramg"};
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -170,6 +176,20 @@ std::optional<Method> parse_method(std::string_view name) {
   return std::nullopt;
 }
 
+bool method_available(Method m) {
+#ifdef SPHASE_HAVE_HYPRE
+  (void)m;
+  return true;
+#else
+  return m != Method::BicgstabBoomeramg;
+#endif
+}
+
+Method default_method(int dim) {
+  if (dim == 3) return Method::BicgstabJacobi;
+  return method_available(Method::BicgstabBoomeramg) ? Method::BicgstabBoomeramg : Method::BicgstabIlut;
+}
+
 std::unique_ptr<SparseSolver> make_sparse_solver(const Settings& s) {
   using Ilut = Eigen::IncompleteLUT<double, int>;
   using Jacobi = Eigen::DiagonalPreconditioner<double>;
@@ -180,6 +200,12 @@ std::unique_ptr<SparseSolver> make_sparse_solver(const Settings& s) {
       return std::make_unique<EigenKrylov<Eigen::GMRES<EigenMatrix, Ilut>>>(s, "gmres_ilut");
     case Method::SparseLu:
       return std::make_unique<EigenSparseLu>();
+    case Method::BicgstabBoomeramg:
+#ifdef SPHASE_HAVE_HYPRE
+      return make_hypre_bicgstab_boomeramg(s);
+#else
+      throw std::runtime_error("this build of sphase has no hypre: the bicgstab_boomeramg solver needs libhypre-dev (scripts/install-deps.sh) and a rebuild");
+#endif
     case Method::BicgstabIlut: break;
   }
   return std::make_unique<EigenKrylov<Eigen::BiCGSTAB<EigenMatrix, Ilut>>>(s, "bicgstab_ilut");

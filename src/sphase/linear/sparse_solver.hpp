@@ -35,12 +35,20 @@ enum class Method {
   BicgstabJacobi,  // Eigen BiCGSTAB, diagonal (Jacobi) preconditioner
   GmresIlut,       // Eigen (unsupported module) restarted GMRES(30), ILUT
   SparseLu,        // Eigen SparseLU (direct; the tolerance is not used)
+  BicgstabBoomeramg,  // hypre BiCGSTAB, one BoomerAMG (algebraic multigrid) V-cycle per iteration
 };
 
 /// The case-file names of the methods, in the order of Method.
 std::span<const std::string_view> method_names();
 std::string_view method_name(Method m);
 std::optional<Method> parse_method(std::string_view name);
+/// Whether this build has the library of a method (hypre is optional at build time).
+bool method_available(Method m);
+/// The default of a dimension, chosen by measurement (docs/performance.md): in 2-D BiCGSTAB with
+/// BoomerAMG (4-8 times faster per solve than with ILUT from 31,732 to 121,012 unknowns; ILUT
+/// when the build has no hypre), in 3-D BiCGSTAB with Jacobi (the rows hold ~250 entries, the
+/// iterations stay few, and the multigrid set-up costs more than it saves).
+Method default_method(int dim);
 
 struct Settings {
   Method method = Method::BicgstabIlut;
@@ -49,6 +57,7 @@ struct Settings {
   double ilut_drop = 1e-3;     // ILUT: entries below drop × the row norm are dropped [-]
   int ilut_fill = 4;           // ILUT: fill factor (entries kept per row ≈ fill × the row's nonzeros / rows) [-]
   int preconditioner_reuse = 1;   // solves that may share one preconditioner (same size; 1: rebuilt every solve)
+  double amg_strong_threshold = 0.25;  // BoomerAMG: strength of connection threshold [-]
 };
 
 struct Report {

@@ -102,6 +102,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     st.ilut_drop = cfg.projection.ilut_drop;
     st.ilut_fill = cfg.projection.ilut_fill;
     st.preconditioner_reuse = cfg.projection.preconditioner_reuse;
+    st.amg_strong_threshold = cfg.projection.amg_strong_threshold;
     solver_ = linear::make_sparse_solver(st);
     this->c_max_ = std::numeric_limits<Real>::infinity();  // no sound speed: no speed limit from it
     gps_ = cfg.scheme == SchemeKind::ProjectionGps;
