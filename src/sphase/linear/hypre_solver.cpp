@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -165,7 +166,6 @@ class HypreBicgstabBoomerAmg final : public SparseSolver {
       HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
       check(HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_SELF, &krylov_), "BiCGSTAB");
       HYPRE_ParCSRBiCGSTABSetTol(krylov_, settings_.tolerance);
-      HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, settings_.max_iterations);
       HYPRE_ParCSRBiCGSTABSetPrecond(krylov_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg_);
       check(HYPRE_ParCSRBiCGSTABSetup(krylov_, matrix->par(), bv.par(), xv.par()), "BoomerAMG set-up");
       rows_ = a.rows;
@@ -178,14 +178,27 @@ class HypreBicgstabBoomerAmg final : public SparseSolver {
     // The hierarchy keeps pointers into the matrix it was built for: that one stays alive while
     // the hierarchy is used; the current matrix is the one the Krylov method multiplies with
     // (and BoomerAMG smooths with on the finest level).
-    check(HYPRE_ParCSRBiCGSTABSolve(krylov_, matrix->par(), bv.par(), xv.par()), "BiCGSTAB solve");
-    HYPRE_Int iterations = 0;
-    HYPRE_ParCSRBiCGSTABGetNumIterations(krylov_, &iterations);
-    xv.get(x, index_);
-    r.iterations = static_cast<int>(iterations);
+    // In rounds of at most kRound iterations, each restarted from the last iterate and ended by
+    // the true residual: near the round-off floor BiCGSTAB's recurrence residual drifts from the
+    // true one, and hypre's own test then ran a density-correction solve to 1,000 iterations
+    // whose true residual had been below the tolerance long before (measured: Rayleigh-Taylor
+    // 120x240, gauge projection with the density correction, from step 155 on).
+    constexpr int kRound = 40;
+    int iterations = 0;
+    for (;;) {
+      const int round = std::min(kRound, settings_.max_iterations - iterations);
+      HYPRE_ParCSRBiCGSTABSetMaxIter(krylov_, round);
+      check(HYPRE_ParCSRBiCGSTABSolve(krylov_, matrix->par(), bv.par(), xv.par()), "BiCGSTAB solve");
+      HYPRE_Int done = 0;
+      HYPRE_ParCSRBiCGSTABGetNumIterations(krylov_, &done);
+      iterations += std::max<int>(1, static_cast<int>(done));
+      xv.get(x, index_);
+      r.residual = relative_residual(a, b, x);
+      if (!std::isfinite(r.residual) || r.residual <= settings_.tolerance || iterations >= settings_.max_iterations) break;
+    }
+    r.iterations = iterations;
     r.solve_seconds = seconds_since(t0);
     if (rebuild) setup_matrix_ = std::move(matrix);
-    r.residual = relative_residual(a, b, x);
     r.converged = std::isfinite(r.residual) && r.residual <= 10 * settings_.tolerance;
     return r;
   }
