@@ -190,23 +190,38 @@ TEST(HeatTransfer, FixedFluxWallPutsInItsFlux) {
   EXPECT_NEAR(rate, 40.0 * 1.0, 0.02 * 40.0);
 }
 
+namespace {
+
+// One fluid particle at (0.5, 0.5) of temperature T, alone in a one-phase case with the given
+// buoyancy, without the weight, β = 0.5, T_ref = 1 and g = (0, −2).
+struct OneParticle {
+  SimulationConfig c;
+  cases::FluidLattice<2> fl;
+};
+OneParticle one_particle_without_weight(HeatConfig::Buoyancy buoyancy, double temperature) {
+  OneParticle o{two_material_config(0.1), {}};
+  SimulationConfig& c = o.c;
+  c.phases.resize(1);
+  c.phases[0].expansion = 0.5;
+  c.heat.conduction_only = false;
+  c.heat.buoyancy = buoyancy;
+  c.heat.weight = false;
+  c.heat.reference_temperature = 1;
+  c.gravity = {0, -2};
+  o.fl.x = {Vec<2>{{0.5, 0.5}}};
+  o.fl.phase = {0};
+  o.fl.temperature = {temperature};
+  return o;
+}
+
+}  // namespace
+
 TEST(HeatTransfer, BoussinesqBodyForce) {
   EXPECT_DOUBLE_EQ(BoussinesqBuoyancy::factor(1, 0.01, 30, 20), 0.9);
   EXPECT_DOUBLE_EQ(BoussinesqBuoyancy::factor(0, 0.01, 30, 20), -0.1);
   EXPECT_EQ(BoussinesqBuoyancy::factor(1, 0, 30, 20), 1.0);  // exactly g without expansion
   // A still, uniform fluid at rest without weight: only the buoyancy -beta (T - T_ref) g acts.
-  SimulationConfig c = two_material_config(0.1);
-  c.phases.resize(1);
-  c.phases[0].expansion = 0.5;
-  c.heat.conduction_only = false;
-  c.heat.buoyancy = HeatConfig::Buoyancy::Boussinesq;
-  c.heat.weight = false;
-  c.heat.reference_temperature = 1;
-  c.gravity = {0, -2};
-  cases::FluidLattice<2> fl;
-  fl.x = {Vec<2>{{0.5, 0.5}}};
-  fl.phase = {0};
-  fl.temperature = {3.0};
+  const auto [c, fl] = one_particle_without_weight(HeatConfig::Buoyancy::Boussinesq, 3.0);
   CaseSolver<2, WendlandC2<2>> s(c, fl, {});
   EXPECT_NEAR(s.fluid().a[0][1], -0.5 * (3.0 - 1.0) * -2.0, 1e-12);  // +2: the warm particle rises
   EXPECT_EQ(s.fluid().a[0][0], 0.0);
@@ -218,19 +233,8 @@ TEST(HeatTransfer, ReferenceDensityWithoutWeightHasTheSplitBodyForce) {
   // no pressure force).
   EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::body_factor(0, 950), 1.0);  // the full weight
   EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::body_factor(1000, 800), -0.25);
-  SimulationConfig c = two_material_config(0.1);
-  c.phases.resize(1);
-  c.phases[0].expansion = 0.5;
-  c.heat.conduction_only = false;
-  c.heat.buoyancy = HeatConfig::Buoyancy::ReferenceDensity;
-  c.heat.weight = false;
-  c.heat.reference_temperature = 1;
-  c.gravity = {0, -2};
+  auto [c, fl] = one_particle_without_weight(HeatConfig::Buoyancy::ReferenceDensity, 1.2);
   c.max_density_deviation = 2;  // one particle alone is far below the lattice density
-  cases::FluidLattice<2> fl;
-  fl.x = {Vec<2>{{0.5, 0.5}}};
-  fl.phase = {0};
-  fl.temperature = {1.2};
   CaseSolver<2, WendlandC2<2>> s(c, fl, {});
   const double rho = s.fluid().rho[0], rho0 = c.phases[0].density;
   ASSERT_LT(rho, rho0);  // alone, its number density is the kernel's centre value only
