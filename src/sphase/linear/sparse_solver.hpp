@@ -45,7 +45,7 @@ std::optional<Method> parse_method(std::string_view name);
 /// Whether this build has the library of a method (hypre is optional at build time).
 bool method_available(Method m);
 /// The default of a dimension, chosen by measurement (docs/performance.md): in 2-D BiCGSTAB with
-/// BoomerAMG (4-8 times faster per solve than with ILUT from 31,732 to 121,012 unknowns; ILUT
+/// BoomerAMG (4.4-7.3 times faster per solve than with ILUT from 31,732 to 121,012 unknowns; ILUT
 /// when the build has no hypre), in 3-D BiCGSTAB with Jacobi (the rows hold ~250 entries, the
 /// iterations stay few, and the multigrid set-up costs more than it saves).
 Method default_method(int dim);
