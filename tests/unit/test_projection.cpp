@@ -34,6 +34,21 @@ TEST(PressurePoisson, PairCoefficientByHand) {
   EXPECT_NEAR(DensityCorrectionSzewc2012::source(0.01, 1010, 1000, 0.1), 0.01, 1e-15);
 }
 
+TEST(PressurePoisson, HarmonicMeanOfTheDensityWeightedTerm) {
+  // The density-weighted pressure term's pairing: 2κ = 4/(ρ_a + ρ_b) = 4/1001 for 1000/1,
+  // against 1/1000 + 1 = 1.001 for the arithmetic mean; equal for equal densities.
+  const double h = 0.1, r = 0.1, va = 0.01, vb = 0.02, eta2 = 1e-4 * h * h;
+  const double F = dw2(r, h) / r;
+  const double K = PressurePoissonCumminsRudman1999::pair_coefficient(va, vb, 1000, 1, F, r * r, eta2, true);
+  EXPECT_NEAR(K, -va * vb * (4.0 / 1001) * F * r * r / (r * r + eta2), 1e-15 * std::abs(K));
+  EXPECT_DOUBLE_EQ(K, PressurePoissonCumminsRudman1999::pair_coefficient(vb, va, 1, 1000, F, r * r, eta2, true));
+  EXPECT_NEAR(PressurePoissonCumminsRudman1999::pair_coefficient(va, vb, 998, 998, F, r * r, eta2, true),
+              PressurePoissonCumminsRudman1999::pair_coefficient(va, vb, 998, 998, F, r * r, eta2, false), 1e-18);
+  // The potential gradient's κ_ab: 2/(ρ_a + ρ_b) or ½(1/ρ_a + 1/ρ_b).
+  EXPECT_DOUBLE_EQ(PotentialGradient::pair_mean(1000, 1, true), 2.0 / 1001);
+  EXPECT_DOUBLE_EQ(PotentialGradient::pair_mean(1000, 1, false), 0.5 * (1.0 / 1000 + 1.0));
+}
+
 // The 1-D Laplacian with a Dirichlet end, rows scaled as the scheme does: solution x_i = i + 1
 // for the right-hand side that it gives.
 linear::CsrMatrix laplacian_1d(std::size_t n) {
@@ -199,6 +214,50 @@ TEST(ProjectionScheme, TankStaysAtRestWithTheDensityCorrection) {
     EXPECT_LT(vmax, 1e-3) << "scheme " << static_cast<int>(k);  // sqrt(g H) = 1
     EXPECT_LT(dev, 2e-3);
     EXPECT_EQ(s.projection_stats()->solves, 1 + 2 * 200);
+  }
+}
+
+// Liquid (ρ 1000) under gas (ρ 1) in a closed 1 × 1.5 tank: with the density-weighted pressure
+// term the first evaluation gives the two-layer hydrostatic pressure, ρ_g g (y_top − y) in the
+// gas and that at the interface plus ρ_l g (1 − y) in the liquid (y_top = 1.475, the top row's
+// height, holds the minimum), to 1 % of ρ_l g H_l, and nothing accelerates by more than |g|/2.
+SimulationConfig gas_over_liquid(SchemeKind scheme, PressureTerm term) {
+  SimulationConfig c = closed_tank(scheme, false);
+  c.domain_max = {1, 1.5};
+  c.phases = {{"liquid", 1000, 10, 7}, {"gas", 1, 1.28, 1.4}};
+  c.pressure_term = term;
+  RegionConfig gas, liquid;
+  gas.phase = 1;
+  gas.min = {0, 1};
+  gas.max = {1, 1.5};
+  liquid.min = {0, 0};
+  liquid.max = {1, 1};
+  c.regions = {gas, liquid};
+  return c;
+}
+
+double two_layer_pressure_error(const CaseSolver<2, WendlandC2<2>>& s, double p_bg) {
+  const auto& f = s.fluid();
+  double worst = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double y = f.x[i][1];
+    const double expect = f.phase[i] == 1 ? p_bg + 1 * (1.475 - y) : p_bg + 1 * (1.475 - 1.0) + 1000 * (1.0 - y);
+    worst = std::max(worst, std::abs(f.p[i] - expect));
+  }
+  return worst / 1000;  // over ρ_l g H_l
+}
+
+TEST(ProjectionScheme, GasOverLiquidStartsHydrostaticWithTheDensityWeightedTerm) {
+  for (SchemeKind k : {SchemeKind::ProjectionPps, SchemeKind::ProjectionGps}) {
+    const SimulationConfig c = gas_over_liquid(k, PressureTerm::DensityWeighted);
+    CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+    EXPECT_LT(two_layer_pressure_error(s, c.background_pressure), 0.01) << "scheme " << static_cast<int>(k);
+    double amax = 0;
+    for (std::size_t i = 0; i < s.fluid().size(); ++i) amax = std::max(amax, norm(s.fluid().a[i]));
+    // The rows next to the interface accelerate by about 0.2 |g| (the compact Laplacian is not
+    // the product of the divergence and the pressure term there); with the Hu & Adams term's
+    // pairing and one wall pressure for both phases, 114 |g| and a pressure 11 % off (measured).
+    EXPECT_LT(amax, 0.5) << "scheme " << static_cast<int>(k);  // |g| = 1
   }
 }
 

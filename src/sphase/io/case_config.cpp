@@ -554,8 +554,6 @@ SimulationConfig read_case(CaseDocument& doc) {
       }
       if (c.density != DensityMethod::Summation)
         part.fail("density", "the projection schemes use the number-density summation (eq. 14): remove the key or set \"summation\"");
-      if (c.pressure_term != PressureTerm::HuAdams2006)
-        part.fail("pressure_term", "the projection schemes apply the pressure with the Hu & Adams term: remove the key or set \"hu_adams2006\"");
       for (int d = 0; d < c.dim; ++d)
         for (int side = 0; side < 2; ++side)
           if (c.boundary[d][side] == BoundaryKind::Open)

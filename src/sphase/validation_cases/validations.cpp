@@ -141,13 +141,14 @@ std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_
   }
   const double exclude = 3 * s.kernel().h;
   const int nb = static_cast<int>(std::ceil((y_top - cfg.domain_min[up]) / cfg.dx)) + 2;
-  std::vector<double> row_y(nb, 0), row_p(nb, 0), row_m(nb, 0), row_n(nb, 0);
+  std::vector<double> row_y(nb, 0), row_p(nb, 0), row_p2(nb, 0), row_m(nb, 0), row_n(nb, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (f.phase[i] != 0) continue;
     const int b = std::clamp(static_cast<int>(std::floor((f.x[i][up] - cfg.domain_min[up]) / cfg.dx)), 0, nb - 1);
-    row_y[b] += f.x[i][up]; row_p[b] += f.p[i]; row_m[b] += f.mass[i]; row_n[b] += 1;
+    row_y[b] += f.x[i][up]; row_p[b] += f.p[i]; row_p2[b] += f.p[i] * f.p[i]; row_m[b] += f.mass[i]; row_n[b] += 1;
   }
-  double worst = 0, mass_above = 0;
+  // Noise (reported): the largest standard deviation of p within a row, over ρ g H.
+  double worst = 0, mass_above = 0, noise = 0;
   std::vector<std::vector<double>> prof;
   bool top_row = true;
   for (int b = nb - 1; b >= 0; --b) {
@@ -162,7 +163,11 @@ std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_
     prof.push_back({y, p, p_top + head});
     if (y_top - y < exclude) continue;
     worst = std::max(worst, std::abs(p - p_top - head) / head);
+    const double depth = y_top - cfg.domain_min[up];
+    noise = std::max(noise, std::sqrt(std::max(0.0, row_p2[b] / row_n[b] - p * p)) / (g * cfg.phases[0].density * depth));
   }
+  std::printf("%s reported row_pressure_noise=%.3g (largest standard deviation of p in a row over rho g H), steps %ld\n",
+              cfg.name.c_str(), noise, static_cast<long>(s.steps()));
   write_csv(ctx.output / "profile.csv", "coord,measured,reference", prof);
   write_meta(ctx.output, "profile", {{"title", cfg.name + ": pressure at t=" + std::to_string(s.time())},
                                      {"xlabel", "height y"}, {"ylabel", "pressure p"}});

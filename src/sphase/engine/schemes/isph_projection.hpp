@@ -73,11 +73,12 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   using typename Base::Continuity;
   using typename Base::NumberDensity;
   using typename Base::Pressure;
-  using GaugeGradient = PotentialGradient::Term<D, fluid_field::gauge, wall_field::gauge>;
-  using CorrectionGradient = PotentialGradient::Term<D, fluid_field::correction, wall_field::correction>;
+  using typename Base::PressureWeighted;
+  using GaugeGradient = PotentialGradient::Term<D, fluid_field::gauge>;
+  using CorrectionGradient = PotentialGradient::Term<D, fluid_field::correction>;
 
   static FieldMask fluid_fields(const SimulationConfig& cfg) {
-    FieldMask m = Base::fluid_fields(cfg) | Continuity::reads::mask | Pressure::reads::mask;
+    FieldMask m = Base::fluid_fields(cfg) | Continuity::reads::mask | Pressure::reads::mask | PressureWeighted::reads::mask;
     if (cfg.scheme == SchemeKind::ProjectionGps) m |= GaugeGradient::reads::mask;
     if (cfg.projection.density_correction) m |= CorrectionGradient::reads::mask;
     return m;
@@ -106,6 +107,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     solver_ = linear::make_sparse_solver(st);
     this->c_max_ = std::numeric_limits<Real>::infinity();  // no sound speed: no speed limit from it
     gps_ = cfg.scheme == SchemeKind::ProjectionGps;
+    weighted_ = cfg.pressure_term == PressureTerm::DensityWeighted;
   }
 
   Real max_sound_speed() const { return 0; }
@@ -225,21 +227,33 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   VecD wall_body(const System& s) const { return this->weight_ * this->gravity_.at(s.time); }
 
   // −∇p/ρ of the current fluid pressures and the per-phase wall pressures of the last wall pass
-  // (the Hu & Adams term, eq. 15) into acc.
+  // or solve into acc: the Hu & Adams term (eq. 15), or the density-weighted one with the wall
+  // taking the fluid particle's density.
   void pressure_acceleration(System& s, std::vector<VecD>& acc) {
     acc.resize(s.fluid.size());
     VecD* out = acc.data();
     const Real* mass = s.fluid.mass.data();
-    kept_pass(s, this->template make_term<Pressure>(s.cfg),
-              [&](std::size_t i, const auto& sum) { out[i] = sum.template get<sum::force>() / mass[i]; });
+    const auto finish = [&](std::size_t i, const auto& sum) { out[i] = sum.template get<sum::force>() / mass[i]; };
+    if (weighted_) {
+      PressureWeighted term = this->template make_term<PressureWeighted>(s.cfg);
+      term.eos = nullptr;
+      kept_pass(s, term, finish);
+    } else {
+      kept_pass(s, this->template make_term<Pressure>(s.cfg), finish);
+    }
   }
 
-  // ∇q/ρ of a potential (difference form) into acc.
+  // ∇q/ρ of a potential (difference form, the operator's mean) with the wall values wall_q
+  // [wall * slots + slot] into acc.
   template <class Term>
-  void potential_gradient(System& s, std::vector<VecD>& acc) {
+  void potential_gradient(System& s, const std::vector<Real>& wall_q, std::vector<VecD>& acc) {
     acc.resize(s.fluid.size());
     VecD* out = acc.data();
-    kept_pass(s, Term{}, [&](std::size_t i, const auto& sum) { out[i] = sum.template get<sum::potential_gradient>(); });
+    Term term;
+    term.wall_q = wall_q.data();
+    term.slots = slots_;
+    term.harmonic = weighted_;
+    kept_pass(s, term, [&](std::size_t i, const auto& sum) { out[i] = sum.template get<sum::potential_gradient>(); });
   }
 
   // One term over the pairs kept by the last density pass (fluid and wall), finish(i, sums)
@@ -255,8 +269,12 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     s.pairs += pass.pairs();
   }
 
+  // Slot of a fluid particle's wall values: its phase where the walls are per phase, else 0.
+  std::size_t slot_of(const FluidSet<D>& f, std::size_t i) const { return slots_ > 1 ? static_cast<std::size_t>(f.phase[i]) : 0; }
+
   // ---- The Poisson system over the kept pairs. Unknowns: the fluid particles [0, n), then the
-  // wall particles in the fluid's Verlet lists. Rows as in pressure_poisson_cummins_rudman1999.hpp.
+  // wall particles in the fluid's Verlet lists, one per phase among their neighbours where the
+  // walls are per phase (slots_ > 1). Rows as in pressure_poisson_cummins_rudman1999.hpp.
   // with_body: the wall rows carry the body-force term (pressure), else they are homogeneous.
   void assemble(const System& s, bool with_body) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -264,6 +282,8 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     const WallSet<D>& w = s.walls;
     const KeptPairs& kept = s.kept;
     const std::size_t n = f.size(), nw = w.size();
+    slots_ = weighted_ ? this->eos_.size() : 1;
+    const std::size_t slots = slots_;
     // Wall unknowns: the wall particles in the fluid's Verlet lists (support + skin), so that the
     // numbering stays the same until the next list build and a preconditioner can be reused;
     // one without a fluid neighbour inside the support has the row p_w = 0 (it enters no pair).
@@ -271,17 +291,17 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       solver_->invalidate();
       numbered_at_build_ = s.list_builds;
     }
-    wall_unknown_.assign(nw, -1);
+    wall_unknown_.assign(nw * slots, -1);
     wall_of_unknown_.clear();
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t k = s.wall_nbrs.begin(i); k < s.wall_nbrs.end(i); ++k) {
-        const std::uint32_t wk = s.wall_nbrs.neighbors()[k];
-        if (wall_unknown_[wk] < 0) wall_unknown_[wk] = 0;
+        const std::size_t key = s.wall_nbrs.neighbors()[k] * slots + slot_of(f, i);
+        if (wall_unknown_[key] < 0) wall_unknown_[key] = 0;
       }
-    for (std::size_t k = 0; k < nw; ++k)
-      if (wall_unknown_[k] == 0) {
-        wall_unknown_[k] = static_cast<std::int32_t>(n + wall_of_unknown_.size());
-        wall_of_unknown_.push_back(static_cast<std::uint32_t>(k));
+    for (std::size_t key = 0; key < nw * slots; ++key)
+      if (wall_unknown_[key] == 0) {
+        wall_unknown_[key] = static_cast<std::int32_t>(n + wall_of_unknown_.size());
+        wall_of_unknown_.push_back(static_cast<std::uint32_t>(key));
       }
     const std::size_t rows = n + wall_of_unknown_.size();
     linear::CsrMatrix& a = matrix_;
@@ -295,7 +315,8 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       cnt[i] += static_cast<std::int32_t>(kept.fluid_n[i] + kept.wall_n[i]);
       for (std::size_t k = b; k < b + kept.fluid_n[i]; ++k) ++cnt[kept.fluid_j[k]];
       const std::size_t bw = s.wall_nbrs.begin(i);
-      for (std::size_t k = bw; k < bw + kept.wall_n[i]; ++k) ++cnt[static_cast<std::size_t>(wall_unknown_[kept.wall_j[k]])];
+      for (std::size_t k = bw; k < bw + kept.wall_n[i]; ++k)
+        ++cnt[static_cast<std::size_t>(wall_unknown_[kept.wall_j[k] * slots + slot_of(f, i)])];
     }
     for (std::size_t r = 0; r < rows; ++r) a.row_start[r + 1] = a.row_start[r] + cnt[r];
     const auto nnz = static_cast<std::size_t>(a.row_start[rows]);
@@ -323,16 +344,17 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
         const std::uint32_t j = kept.fluid_j[k];
         const VecD r = s.box.min_image(xi - f.x[j]);
         const Real K = PressurePoissonCumminsRudman1999::pair_coefficient(f.vol[i], f.vol[j], f.rho[i], f.rho[j], kept.fluid_f[k],
-                                                                           norm2(r), eta2);
+                                                                           norm2(r), eta2, weighted_);
         put(i, j, -K);
         put(j, i, -K);
       }
       const std::size_t bw = s.wall_nbrs.begin(i);
       Real body_factor = 1;
       if (heat) body_factor = BoussinesqBuoyancy::factor(this->weight_, this->beta_boussinesq_[f.phase[i]], f.T[i], this->t_ref_);
+      const std::size_t slot = slot_of(f, i);
       for (std::size_t k = bw; k < bw + kept.wall_n[i]; ++k) {
         const std::uint32_t wk = kept.wall_j[k];
-        const auto q = static_cast<std::size_t>(wall_unknown_[wk]);
+        const auto q = static_cast<std::size_t>(wall_unknown_[wk * slots + slot]);
         const VecD r = s.box.min_image(xi - w.x[wk]);  // r_fw = −r_wf
         const Real K = PressurePoissonCumminsRudman1999::wall_coefficient(f.vol[i], w.vol[wk], f.rho[i], kept.wall_f[k], norm2(r), eta2);
         put(i, q, -K);
@@ -432,18 +454,40 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     for (Real& v : x) v += level - lo;
   }
 
+  // The solution's wall values into a table [wall * slots + slot] (`fallback` where a wall
+  // particle has no unknown of that slot), and into one value per wall particle (the mean over
+  // its slots with an unknown).
+  void wall_values(const std::vector<Real>& x, std::size_t nw, Real fallback, std::vector<Real>& table, Real* single) const {
+    const std::size_t slots = slots_;
+    table.assign(nw * slots, fallback);
+    for (std::size_t k = 0; k < nw; ++k) {
+      Real sum = 0;
+      int count = 0;
+      for (std::size_t sl = 0; sl < slots; ++sl) {
+        const std::int32_t q = wall_unknown_[k * slots + sl];
+        if (q < 0) continue;
+        table[k * slots + sl] = x[static_cast<std::size_t>(q)];
+        sum += table[k * slots + sl];
+        ++count;
+      }
+      if (single) single[k] = count ? sum / count : fallback;
+    }
+  }
+
   // Wall pressures into the walls' p and the per-phase table the pressure term reads.
   void set_wall_pressures(System& s, const std::vector<Real>& x) {
     WallSet<D>& w = s.walls;
-    const std::size_t nph = this->eos_.size();
-    this->wall_phase_pressure_.assign(w.size() * nph, s.cfg.background_pressure);
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      const std::int32_t q = wall_unknown_[k];
-      const Real p = q >= 0 ? x[static_cast<std::size_t>(q)] : s.cfg.background_pressure;
-      w.p[k] = p;
-      for (std::size_t ph = 0; ph < nph; ++ph) this->wall_phase_pressure_[k * nph + ph] = p;
-    }
+    const std::size_t nph = this->eos_.size(), nw = w.size();
+    wall_values(x, nw, s.cfg.background_pressure, wall_table_, w.p.data());
+    this->wall_phase_pressure_.resize(nw * nph);
+    for (std::size_t k = 0; k < nw; ++k)
+      for (std::size_t ph = 0; ph < nph; ++ph)
+        this->wall_phase_pressure_[k * nph + ph] = wall_table_[k * slots_ + (slots_ > 1 ? ph : 0)];
   }
+
+  // The wall particle and slot of wall unknown q (≥ n).
+  std::size_t wall_of(std::size_t q, std::size_t n) const { return wall_of_unknown_[q - n] / slots_; }
+  std::size_t slot_of_unknown(std::size_t q, std::size_t n) const { return wall_of_unknown_[q - n] % slots_; }
 
   // PPS: the pressure from ∇·(∇p/ρ) = (Σ_b V_b u_ab·∇W, in cont_)/dt, then u −= dt ∇p/ρ.
   void pressure_projection(System& s, Real dt, bool correct_velocity) {
@@ -457,9 +501,11 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       rhs_[i] = PressurePoissonCumminsRudman1999::divergence_source(f.vol[i], cont_[i], dt);
       x_[i] = f.p[i];
     }
+    const std::size_t nph = this->eos_.size();
     for (std::size_t q = n; q < rows; ++q) {
       rhs_[q] = body_rhs_[q];
-      x_[q] = s.walls.p[wall_of_unknown_[q - n]];
+      // The walls' Adami pressures of the fluid's pⁿ (the last wall pass) as the first guess.
+      x_[q] = slots_ > 1 ? this->wall_phase_pressure_[wall_of(q, n) * nph + slot_of_unknown(q, n)] : s.walls.p[wall_of(q, n)];
     }
     solve(s, rhs_, x_, "pressure");
     shift_to(x_, n, s.cfg.background_pressure);
@@ -487,14 +533,11 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       rhs_[i] = PressurePoissonCumminsRudman1999::divergence_source(f.vol[i], cont_[i], dt);
       x_[i] = f.gauge[i];
     }
-    for (std::size_t q = n; q < rows; ++q) x_[q] = w.gauge[wall_of_unknown_[q - n]];
+    for (std::size_t q = n; q < rows; ++q) x_[q] = w.gauge[wall_of(q, n)];
     solve(s, rhs_, x_, "gauge potential");
     for (std::size_t i = 0; i < n; ++i) f.gauge[i] = x_[i];
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      const std::int32_t q = wall_unknown_[k];
-      w.gauge[k] = q >= 0 ? x_[static_cast<std::size_t>(q)] : 0;
-    }
-    potential_gradient<GaugeGradient>(s, pressure_scratch_);
+    wall_values(x_, w.size(), 0, wall_table_, w.gauge.data());
+    potential_gradient<GaugeGradient>(s, wall_table_, pressure_scratch_);
     const Real* mu = this->mu_.data();
     // p += φ − μ ∇·u*, with ∇·u* = −Σ_b V_b u*_ab·∇W (cont_).
     for (std::size_t i = 0; i < n; ++i) f.p[i] += f.gauge[i] + mu[f.phase[i]] * cont_[i];
@@ -534,11 +577,8 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     // the way back, and the next step corrects the rest, so only a worse one stops the run.
     solve(s, rhs_, x_, "density-correction", 1e-4);
     for (std::size_t i = 0; i < n; ++i) f.correction[i] = x_[i];
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      const std::int32_t q = wall_unknown_[k];
-      w.correction[k] = q >= 0 ? x_[static_cast<std::size_t>(q)] : 0;
-    }
-    potential_gradient<CorrectionGradient>(s, pressure_scratch_);
+    wall_values(x_, w.size(), 0, wall_table_, w.correction.data());
+    potential_gradient<CorrectionGradient>(s, wall_table_, pressure_scratch_);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       f.x[i] -= (dt * dt) * pressure_scratch_[i];
@@ -550,13 +590,15 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   // Largest |ρ*/ρ0 − 1| below which the density correction has nothing to do.
   static constexpr Real kDensityAtRest = 1e-9;
   bool gps_ = false;
+  bool weighted_ = false;  // the density-weighted pressure term: harmonic mean, per-phase walls
+  std::size_t slots_ = 1;  // wall values per wall particle: the phases (weighted_), else 1
   long numbered_at_build_ = -1;  // list build of the current numbering of the unknowns
   Real a_star2_ = 0;  // largest |a*|² of the last evaluation
   ProjectionStats stats_;
   linear::CsrMatrix matrix_;
   std::vector<std::int32_t> wall_unknown_, fill_;
   std::vector<std::uint32_t> wall_of_unknown_;
-  std::vector<Real> body_rhs_, row_scale_, rhs_, x_, cont_;
+  std::vector<Real> body_rhs_, row_scale_, rhs_, x_, cont_, wall_table_;
   std::vector<VecD> pressure_scratch_, v_old_, v_wall_saved_;
 };
 

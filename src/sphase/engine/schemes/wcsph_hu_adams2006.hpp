@@ -454,7 +454,9 @@ class WcsphHuAdams2006 {
     with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
       if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
       else if constexpr (Projection) {
-        if constexpr (std::is_same_v<First, Pressure> && !has_shifting<ForceTerms...>) evaluate_with<ForceSrc, true, ForceTerms...>(s);
+        // The pressure term (either) is the projection's own (engine/schemes/isph_projection.hpp).
+        if constexpr ((std::is_same_v<First, Pressure> || std::is_same_v<First, PressureWeighted>) && !has_shifting<ForceTerms...>)
+          evaluate_with<ForceSrc, true, ForceTerms...>(s);
       } else {
         evaluate_with<ForceSrc, false, First, ForceTerms...>(s);
       }

@@ -24,7 +24,8 @@ struct PressureDensityWeightedAdami2012 {
   }
 
   /// Pair-loop term: fluid pairs, and wall pairs with the wall pressure each phase sees and the
-  /// wall density for the pair from that pressure through a's EOS (Adami et al. 2012).
+  /// wall density for the pair from that pressure through a's EOS (Adami et al. 2012), or, with
+  /// no EOS (the projection schemes, incompressible), a's own density.
   template <int D>
   struct Term {
     using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::vol, fluid_field::phase>;
@@ -32,7 +33,7 @@ struct PressureDensityWeightedAdami2012 {
     using sums = SumList<sum::force>;
     const Real* wall_pressure;  // [wall * phases + phase] [Pa]
     std::size_t phases;
-    const TaitEos* eos;         // per phase
+    const TaitEos* eos;         // per phase; nullptr: the wall takes ρ_a
 
     struct Particle { Real p, rho, vol; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
@@ -45,7 +46,8 @@ struct PressureDensityWeightedAdami2012 {
     }
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
-      return Sums<D, sums>(pair_force(a.p, a.rho, a.vol, p_w, eos[a.phase].density(p_w), w.template get<wall_field::vol>(k), g.grad()));
+      const Real rho_w = eos ? eos[a.phase].density(p_w) : a.rho;
+      return Sums<D, sums>(pair_force(a.p, a.rho, a.vol, p_w, rho_w, w.template get<wall_field::vol>(k), g.grad()));
     }
   };
 };

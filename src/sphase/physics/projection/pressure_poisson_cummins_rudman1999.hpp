@@ -7,18 +7,31 @@
 //   ∇·u*_a = −Σ_b V_b u*_ab · ∇_a W_ab   (walls: u_b = the wall velocity),
 // and the Laplacian in the compact pair form of Morris et al. (1997) / Cummins & Rudman,
 //   V_a ∇·(∇p/ρ)_a ≈ −Σ_b K_ab (p_a − p_b),
-//   K_ab = −V_a V_b (1/ρ_a + 1/ρ_b) F_ab r_ab² / (r_ab² + η²),  F = (dW/dr)/r ≤ 0,  η² = 1e-4 h²,
-// with the arithmetic mean of 1/ρ across a pair. That mean is what the divergence of the
-// pressure correction gives: the Hu & Adams pair force F_ab changes u_a by F_ab/m_a and u_b by
-// −F_ab/m_b, so the pair's own share of ∇·Δu scales with 1/m_a + 1/m_b. With the harmonic mean
-// 2/(ρ_a + ρ_b) instead (flux continuity of (1/ρ) ∂p/∂n) the projection over-corrects a gas
-// particle next to a liquid by about ρ_l/(2 ρ_g), and a gas–liquid tank at density ratio 1000
-// blew up within 3 steps (measured).
+//   K_ab = −V_a V_b 2κ_ab F_ab r_ab² / (r_ab² + η²),  F = (dW/dr)/r ≤ 0,  η² = 1e-4 h²,
+// with the mean κ_ab of 1/ρ across a pair that the pressure term applying p implies:
+// - with the Hu & Adams term (paper eq. 15, physics/pressure/pressure_hu_adams2006.hpp) the
+//   arithmetic mean ½(1/ρ_a + 1/ρ_b): its pair force F_ab changes u_a by F_ab/m_a and u_b by
+//   −F_ab/m_b, so the pair's own share of ∇·Δu scales with 1/m_a + 1/m_b. With the harmonic
+//   mean under this term the projection over-corrects a gas particle next to a liquid by about
+//   ρ_l/(2 ρ_g), and a gas–liquid tank at density ratio 1000 blew up within 3 steps (measured).
+// - with the density-weighted term (Adami et al. 2012, pressure_density_weighted_adami2012.hpp)
+//   the harmonic mean 2/(ρ_a + ρ_b): that term is, exactly, the difference form
+//     −Σ_b V_b 2/(ρ_a + ρ_b) (p_b − p_a) ∇_a W_ab  (for V_a = V_b = V)
+//   plus −(2V/ρ_a) p_a Σ_b ∇_a W_ab, which vanishes on a full support; and 2/(ρ_a + ρ_b) is
+//   the face value of 1/ρ that keeps the flux (1/ρ) ∂p/∂n continuous: for the hydrostatic
+//   pressure of a liquid under a gas (slopes ρ_l g and ρ_g g) a pair across the interface then
+//   carries the flux g of the pairs on either side.
+//   The arithmetic mean, dominated by 1/ρ_g, ties the liquid's top rows to the gas's pressure.
+// Within one phase both are 1/ρ.
 // Multiplied by V_a the rows are symmetric in the fluid pairs (K_ab = K_ba). A wall particle w
 // enters with its lattice volume and the fluid particle's density (K_aw with ρ_w = ρ_a), and
 // its pressure is an unknown of its own row (boundary/wall_adami2012.hpp):
 //   Σ_f W_wf (p_w − p_f) = Σ_f ρ_f φ_f (g · r_wf) W_wf,
-// the Neumann condition of the pressure at a fixed wall with the body force g φ_f.
+// the Neumann condition of the pressure at a fixed wall with the body force g φ_f. With the
+// density-weighted term the walls are per phase, as in WCSPH: a wall particle has one unknown
+// per phase among its fluid neighbours, whose row sums over that phase's neighbours only, and a
+// fluid particle pairs with the unknown of its own phase (one wall pressure for all phases puts
+// the liquid's head ρ_l g Δy on the gas beside a wall, an acceleration of ~ρ_l/ρ_g · g).
 // The row of particle a then reads
 //   Σ_b K_ab (p_a − p_b) = −V_a ∇·u*_a / Δt = V_a Σ_b V_b u*_ab·∇_a W_ab / Δt.
 // Units: V [m^D], ρ [kg/m³], F [1/m^(D+2)], K [m^(D−2) m³/kg], p [Pa], u [m/s], Δt [s].
@@ -27,9 +40,11 @@
 namespace sphase {
 
 struct PressurePoissonCumminsRudman1999 {
-  /// K_ab of a fluid pair.
-  SPHASE_INLINE static Real pair_coefficient(Real vol_a, Real vol_b, Real rho_a, Real rho_b, Real f, Real r2, Real eta2) {
-    return -vol_a * vol_b * (1 / rho_a + 1 / rho_b) * f * r2 / (r2 + eta2);
+  /// K_ab of a fluid pair; harmonic: the density-weighted pressure term's mean (see above).
+  SPHASE_INLINE static Real pair_coefficient(Real vol_a, Real vol_b, Real rho_a, Real rho_b, Real f, Real r2, Real eta2,
+                                             bool harmonic = false) {
+    const Real two_kappa = harmonic ? 4 / (rho_a + rho_b) : 1 / rho_a + 1 / rho_b;
+    return -vol_a * vol_b * two_kappa * f * r2 / (r2 + eta2);
   }
   /// K_aw of a fluid–wall pair (the wall takes the fluid particle's density).
   SPHASE_INLINE static Real wall_coefficient(Real vol_a, Real vol_w, Real rho_a, Real f, Real r2, Real eta2) {
