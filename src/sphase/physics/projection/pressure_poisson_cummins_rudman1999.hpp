@@ -19,8 +19,8 @@
 //     −Σ_b V_b 2/(ρ_a + ρ_b) (p_b − p_a) ∇_a W_ab  (for V_a = V_b = V)
 //   plus −(2V/ρ_a) p_a Σ_b ∇_a W_ab, which vanishes on a full support; and 2/(ρ_a + ρ_b) is
 //   the face value of 1/ρ that keeps the flux (1/ρ) ∂p/∂n continuous: for the hydrostatic
-//   pressure of a liquid under a gas (slopes ρ_l g and ρ_g g) a pair across the interface then
-//   carries the flux g of the pairs on either side.
+//   pressure of a liquid under a gas (slopes ρ_l g and ρ_g g) a pair whose midpoint lies on
+//   the interface then carries the flux g of the pairs on either side.
 //   The arithmetic mean, dominated by 1/ρ_g, ties the liquid's top rows to the gas's pressure.
 // Within one phase both are 1/ρ.
 // Multiplied by V_a the rows are symmetric in the fluid pairs (K_ab = K_ba). A wall particle w
