@@ -94,14 +94,19 @@ linear::CsrMatrix laplacian_2d(int m, double shift) {
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < m; ++j) {
       const int row = i * m + j;
-      std::vector<int> nb;
+      std::vector<int> nb;  // ascending columns, as the solvers expect
       if (i > 0) nb.push_back(row - m);
       if (j > 0) nb.push_back(row - 1);
       if (j < m - 1) nb.push_back(row + 1);
       if (i < m - 1) nb.push_back(row + m);
-      a.col.push_back(row);
-      a.value.push_back(static_cast<double>(nb.size()) + shift);
-      for (int c : nb) { a.col.push_back(c); a.value.push_back(-1.0); }
+      const double diag = static_cast<double>(nb.size()) + shift;
+      bool diag_done = false;
+      for (int c : nb) {
+        if (!diag_done && c > row) { a.col.push_back(row); a.value.push_back(diag); diag_done = true; }
+        a.col.push_back(c);
+        a.value.push_back(-1.0);
+      }
+      if (!diag_done) { a.col.push_back(row); a.value.push_back(diag); }
       a.row_start.push_back(static_cast<int>(a.col.size()));
     }
   return a;

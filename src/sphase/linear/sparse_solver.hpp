@@ -16,7 +16,8 @@
 namespace sphase::linear {
 
 /// A square sparse matrix in compressed rows: the entries of row i are
-/// [row_start[i], row_start[i + 1]) of col and value.
+/// [row_start[i], row_start[i + 1]) of col and value, in ascending column order (the libraries'
+/// matrix builders expect it; Eigen asserts it in a build with assertions).
 struct CsrMatrix {
   std::size_t rows = 0;
   std::vector<std::int32_t> row_start;  // rows + 1 offsets
