@@ -44,9 +44,9 @@ TEST(PressurePoisson, HarmonicMeanOfTheDensityWeightedTerm) {
   EXPECT_DOUBLE_EQ(K, PressurePoissonCumminsRudman1999::pair_coefficient(vb, va, 1, 1000, F, r * r, eta2, true));
   EXPECT_NEAR(PressurePoissonCumminsRudman1999::pair_coefficient(va, vb, 998, 998, F, r * r, eta2, true),
               PressurePoissonCumminsRudman1999::pair_coefficient(va, vb, 998, 998, F, r * r, eta2, false), 1e-18);
-  // The potential gradient's κ_ab: 2/(ρ_a + ρ_b) or ½(1/ρ_a + 1/ρ_b).
-  EXPECT_DOUBLE_EQ(PotentialGradient::pair_mean(1000, 1, true), 2.0 / 1001);
-  EXPECT_DOUBLE_EQ(PotentialGradient::pair_mean(1000, 1, false), 0.5 * (1.0 / 1000 + 1.0));
+  // κ_ab (also the potential gradient's): 2/(ρ_a + ρ_b) or ½(1/ρ_a + 1/ρ_b).
+  EXPECT_DOUBLE_EQ(PressurePoissonCumminsRudman1999::density_mean(1000, 1, true), 2.0 / 1001);
+  EXPECT_DOUBLE_EQ(PressurePoissonCumminsRudman1999::density_mean(1000, 1, false), 0.5 * (1.0 / 1000 + 1.0));
 }
 
 // The 1-D Laplacian with a Dirichlet end, rows scaled as the scheme does: solution x_i = i + 1

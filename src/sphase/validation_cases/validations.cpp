@@ -103,6 +103,25 @@ std::vector<std::pair<double, double>> binned(const FluidSet<D>& f, int axis, do
   return out;
 }
 
+// Sums over rows of height dx of the particles for which use(i): coordinate, pressure, its
+// square, mass and count, row b = floor((x_up − lo) / dx) clamped to [0, nb).
+struct RowSums {
+  std::vector<double> y, p, p2, m, n;
+  double mean_p(int b) const { return p[b] / n[b]; }
+  double std_p(int b) const { return std::sqrt(std::max(0.0, p2[b] / n[b] - mean_p(b) * mean_p(b))); }
+};
+template <int D>
+RowSums row_sums(const FluidSet<D>& f, int up, double lo, double dx, int nb, const std::function<bool(std::size_t)>& use) {
+  RowSums r{std::vector<double>(nb, 0), std::vector<double>(nb, 0), std::vector<double>(nb, 0), std::vector<double>(nb, 0),
+            std::vector<double>(nb, 0)};
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!use(i)) continue;
+    const int b = std::clamp(static_cast<int>(std::floor((f.x[i][up] - lo) / dx)), 0, nb - 1);
+    r.y[b] += f.x[i][up]; r.p[b] += f.p[i]; r.p2[b] += f.p[i] * f.p[i]; r.m[b] += f.mass[i]; r.n[b] += 1;
+  }
+  return r;
+}
+
 // ---------------------------------------------------------------------------------------------
 // 1. Hydrostatic tanks.
 // Pressure profile: liquid particles binned in rows of height dx; the mean pressure of each row is
@@ -141,30 +160,25 @@ std::vector<Check> hydrostatic(Context& ctx, const io::LoadedCase& lc, bool two_
   }
   const double exclude = 3 * s.kernel().h;
   const int nb = static_cast<int>(std::ceil((y_top - cfg.domain_min[up]) / cfg.dx)) + 2;
-  std::vector<double> row_y(nb, 0), row_p(nb, 0), row_p2(nb, 0), row_m(nb, 0), row_n(nb, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (f.phase[i] != 0) continue;
-    const int b = std::clamp(static_cast<int>(std::floor((f.x[i][up] - cfg.domain_min[up]) / cfg.dx)), 0, nb - 1);
-    row_y[b] += f.x[i][up]; row_p[b] += f.p[i]; row_p2[b] += f.p[i] * f.p[i]; row_m[b] += f.mass[i]; row_n[b] += 1;
-  }
+  const RowSums rows = row_sums(f, up, cfg.domain_min[up], cfg.dx, nb, [&](std::size_t i) { return f.phase[i] == 0; });
   // Noise (reported): the largest standard deviation of p within a row, over ρ g H.
+  const double rho_g_depth = g * cfg.phases[0].density * (y_top - cfg.domain_min[up]);
   double worst = 0, mass_above = 0, noise = 0;
   std::vector<std::vector<double>> prof;
   bool top_row = true;
   for (int b = nb - 1; b >= 0; --b) {
-    if (row_n[b] == 0) continue;
-    const double y = row_y[b] / row_n[b], p = row_p[b] / row_n[b];
-    const double head = g * (mass_above + 0.5 * row_m[b]) / area;
+    if (rows.n[b] == 0) continue;
+    const double y = rows.y[b] / rows.n[b], p = rows.mean_p(b);
+    const double head = g * (mass_above + 0.5 * rows.m[b]) / area;
     // A projection scheme fixes no pressure level in a closed tank (it sets the minimum to the
     // background pressure): the reference takes its level from the top row.
     if (top_row && cfg.projection_scheme() && !two_phase) p_top = p - head;
     top_row = false;
-    mass_above += row_m[b];
+    mass_above += rows.m[b];
     prof.push_back({y, p, p_top + head});
     if (y_top - y < exclude) continue;
     worst = std::max(worst, std::abs(p - p_top - head) / head);
-    const double depth = y_top - cfg.domain_min[up];
-    noise = std::max(noise, std::sqrt(std::max(0.0, row_p2[b] / row_n[b] - p * p)) / (g * cfg.phases[0].density * depth));
+    noise = std::max(noise, rows.std_p(b) / rho_g_depth);
   }
   std::printf("%s reported row_pressure_noise=%.3g (largest standard deviation of p in a row over rho g H), steps %ld\n",
               cfg.name.c_str(), noise, static_cast<long>(s.steps()));
@@ -240,25 +254,21 @@ std::vector<Check> hydrostatic_schemes(Context& ctx, const io::LoadedCase&) {
     double area = 1;
     for (int d = 0; d < D - 1; ++d) area *= cfg.domain_max[d] - cfg.domain_min[d];
     const int nb = static_cast<int>(std::llround(H / cfg.dx));
-    std::vector<double> sy(nb, 0), sp(nb, 0), sp2(nb, 0), sm(nb, 0), sn(nb, 0);
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const int b = std::clamp(static_cast<int>(std::floor((f.x[i][up] - cfg.domain_min[up]) / cfg.dx)), 0, nb - 1);
-      sy[b] += f.x[i][up]; sp[b] += f.p[i]; sp2[b] += f.p[i] * f.p[i]; sm[b] += f.mass[i]; sn[b] += 1;
-    }
+    const RowSums rows = row_sums(f, up, cfg.domain_min[up], cfg.dx, nb, [](std::size_t) { return true; });
     // The pressure level is free in a closed tank: the reference takes the top row's mean.
     double mass_above = 0, worst = 0, noise = 0, p_top = 0;
     bool first = true;
     std::vector<std::vector<double>> prof;
     for (int b = nb - 1; b >= 0; --b) {
-      if (sn[b] == 0) continue;
-      const double head = g * (mass_above + 0.5 * sm[b]) / area;
-      mass_above += sm[b];
-      const double p = sp[b] / sn[b];
+      if (rows.n[b] == 0) continue;
+      const double head = g * (mass_above + 0.5 * rows.m[b]) / area;
+      mass_above += rows.m[b];
+      const double p = rows.mean_p(b);
       if (first) { p_top = p - head; first = false; }
       const double ref = p_top + head;
-      prof.push_back({sy[b] / sn[b], p, ref});
+      prof.push_back({rows.y[b] / rows.n[b], p, ref});
       worst = std::max(worst, std::abs(p - ref) / (g * cfg.phases[0].density * H));
-      noise = std::max(noise, std::sqrt(std::max(0.0, sp2[b] / sn[b] - p * p)) / (g * cfg.phases[0].density * H));
+      noise = std::max(noise, rows.std_p(b) / (g * cfg.phases[0].density * H));
     }
     write_csv(sub.output / "profile.csv", "coord,measured,reference", prof);
     write_meta(sub.output, "profile", {{"title", cfg.name + " (" + variants[v].name + "): pressure at t=" + std::to_string(s.time())},

@@ -108,6 +108,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     this->c_max_ = std::numeric_limits<Real>::infinity();  // no sound speed: no speed limit from it
     gps_ = cfg.scheme == SchemeKind::ProjectionGps;
     weighted_ = cfg.pressure_term == PressureTerm::DensityWeighted;
+    slots_ = weighted_ ? cfg.phases.size() : 1;
   }
 
   Real max_sound_speed() const { return 0; }
@@ -282,7 +283,6 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     const WallSet<D>& w = s.walls;
     const KeptPairs& kept = s.kept;
     const std::size_t n = f.size(), nw = w.size();
-    slots_ = weighted_ ? this->eos_.size() : 1;
     const std::size_t slots = slots_;
     // Wall unknowns: the wall particles in the fluid's Verlet lists (support + skin), so that the
     // numbering stays the same until the next list build and a preconditioner can be reused;

@@ -11,15 +11,11 @@
 // accuracy. Within one phase both means are 1/ρ.
 // Units: q [Pa], V [m^D], ρ [kg/m³], ∇W [1/m^(D+1)] → [m/s²].
 #include "sphase/core/pair_term.hpp"
+#include "sphase/physics/projection/pressure_poisson_cummins_rudman1999.hpp"
 
 namespace sphase {
 
 struct PotentialGradient {
-  /// κ_ab of a fluid pair [m³/kg].
-  SPHASE_INLINE static Real pair_mean(Real rho_a, Real rho_b, bool harmonic) {
-    return harmonic ? 2 / (rho_a + rho_b) : 0.5 * (1 / rho_a + 1 / rho_b);
-  }
-
   /// Pair-loop term reading the potential from fluid field Q and the wall values from a table
   /// [wall * slots + slot], slot = the phase where slots > 1, else 0.
   template <int D, class Q>
@@ -38,7 +34,7 @@ struct PotentialGradient {
     }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Vec<D> grad = g.grad();
-      const Real s = pair_mean(a.rho, b.rho, harmonic), dq = b.q - a.q;
+      const Real s = PressurePoissonCumminsRudman1999::density_mean(a.rho, b.rho, harmonic), dq = b.q - a.q;
       // For b: V_a (q_a − q_b) κ ∇_b W_ba = V_a (q_b − q_a) κ ∇_a W_ab.
       return {Sums<D, sums>((b.vol * s * dq) * grad), Sums<D, sums>((a.vol * s * dq) * grad)};
     }

@@ -40,11 +40,15 @@
 namespace sphase {
 
 struct PressurePoissonCumminsRudman1999 {
-  /// K_ab of a fluid pair; harmonic: the density-weighted pressure term's mean (see above).
+  /// κ_ab, the mean of 1/ρ across a pair [m³/kg]; harmonic: the density-weighted pressure
+  /// term's mean, else the Hu & Adams term's (see above).
+  SPHASE_INLINE static Real density_mean(Real rho_a, Real rho_b, bool harmonic) {
+    return harmonic ? 2 / (rho_a + rho_b) : 0.5 * (1 / rho_a + 1 / rho_b);
+  }
+  /// K_ab of a fluid pair.
   SPHASE_INLINE static Real pair_coefficient(Real vol_a, Real vol_b, Real rho_a, Real rho_b, Real f, Real r2, Real eta2,
                                              bool harmonic = false) {
-    const Real two_kappa = harmonic ? 4 / (rho_a + rho_b) : 1 / rho_a + 1 / rho_b;
-    return -vol_a * vol_b * two_kappa * f * r2 / (r2 + eta2);
+    return -vol_a * vol_b * (2 * density_mean(rho_a, rho_b, harmonic)) * f * r2 / (r2 + eta2);
   }
   /// K_aw of a fluid–wall pair (the wall takes the fluid particle's density).
   SPHASE_INLINE static Real wall_coefficient(Real vol_a, Real vol_w, Real rho_a, Real f, Real r2, Real eta2) {
