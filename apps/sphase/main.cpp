@@ -282,11 +282,14 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
     std::printf("  walls %zu particles (%d layers); start %s\n", s.walls().size(), cases::wall_layer_count(c),
                 c.projection_scheme() ? "at rho0, pressure from the Poisson equation"
                                       : (c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)"));
-    if (c.projection_scheme())
+    if (c.projection_scheme()) {
       std::printf("  scheme %s%s: Poisson solver %s, tolerance %.3g, at most %d iterations (no sound speed)\n",
                   c.scheme == SchemeKind::ProjectionGps ? "isph_gps (gauge projection)" : "isph_pps (pressure projection)",
                   c.projection.density_correction ? " with the density correction" : "", c.projection.solver.c_str(),
                   c.projection.tolerance, c.projection.max_iterations);
+      if (c.scheme == SchemeKind::ProjectionGps)
+        std::printf("  pressure filter %.3g (same-phase average, every step)\n", c.projection.pressure_filter);
+    }
     else
       std::printf("  scheme wcsph (Tait equation of state)\n");
     if (c.heat.enabled) {

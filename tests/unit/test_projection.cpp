@@ -9,6 +9,8 @@
 #include "sphase/engine/solver.hpp"
 #include "sphase/linear/sparse_solver.hpp"
 #include "sphase/physics/projection/potential_gradient.hpp"
+#include "sphase/physics/projection/pressure_filter_same_phase.hpp"
+#include "sphase/kernels/kernels.hpp"
 #include "sphase/physics/projection/pressure_poisson_cummins_rudman1999.hpp"
 #include "wcsph_test_support.hpp"
 
@@ -275,6 +277,85 @@ TEST(ProjectionScheme, FreeSurfaceIsRefused) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("free surface"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace sphase
+
+namespace sphase {
+namespace {
+
+// The gauge projection's pressure filter on hand-placed particles: same-phase sums, and
+// p ← p + θ (p̄ − p) with the linearly corrected average.
+TEST(PressureFilter, SamePhaseSumsByHand) {
+  const double h = 0.1, r = 0.1;
+  const WendlandC2<2> kernel(h);
+  using Term = PressureFilterSamePhase::Term<2, WendlandC2<2>>;
+  const Term term{kernel, test_support::w2(0, h)};
+  const Term::Particle a{10.0, 0.01, 0}, b{20.0, 0.02, 0}, c{1000.0, 0.01, 1};
+  const double f = test_support::dw2(r, h) / r;  // (dW/dr)/r
+  const PairGeometry<2> g{{r, 0.0}, r * r, 0.0, f};  // r_a − r_b = (0.1, 0)
+  const double w = test_support::w2(r, h);
+  const auto ab = term.pair(a, b, g);
+  EXPECT_NEAR(ab.to_a.get<sum::phase_pressure_weight>(), 20 * w, 1e-12 * w);
+  EXPECT_NEAR(ab.to_a.get<sum::phase_weight>(), w, 1e-12 * w);
+  EXPECT_NEAR(ab.to_b.get<sum::phase_pressure_weight>(), 10 * w, 1e-12 * w);
+  // M_a = W (r_b − r_a) = (−0.1 w, 0); M_b = (+0.1 w, 0).
+  EXPECT_NEAR(ab.to_a.get<sum::phase_weight_moment>()[0], -0.1 * w, 1e-12 * w);
+  EXPECT_NEAR(ab.to_b.get<sum::phase_weight_moment>()[0], 0.1 * w, 1e-12 * w);
+  // Σ V_b (p_b − p_a) ∇_a W_ab = 0.02 · 10 · (0.1 f, 0); for b: V_a (p_a − p_b) ∇_b W_ba = 0.01 · (−10) · (−0.1 f).
+  EXPECT_NEAR(ab.to_a.get<sum::phase_pressure_gradient>()[0], 0.02 * 10 * 0.1 * f, 1e-12 * std::abs(f));
+  EXPECT_NEAR(ab.to_b.get<sum::phase_pressure_gradient>()[0], 0.01 * 10 * 0.1 * f, 1e-12 * std::abs(f));
+  // A_xx of a: V_b ∂_x W (r_b − r_a)_x = 0.02 · (0.1 f) · (−0.1).
+  EXPECT_NEAR(ab.to_a.get<sum::phase_moment_matrix>().row[0][0], -0.02 * 0.01 * f, 1e-12 * std::abs(f));
+  // Another phase: nothing, so the liquid's pressure is not pulled to the gas's.
+  const auto ac = term.pair(a, c, g);
+  EXPECT_EQ(ac.to_a.get<sum::phase_weight>(), 0.0);
+  EXPECT_EQ(ac.to_b.get<sum::phase_pressure_weight>(), 0.0);
+  // Two particles only: A is singular in y, g = 0, so p̄ is the plain average (10 w0 + 20 w)/(w0 + w).
+  auto sa = term.self(a);
+  sa += ab.to_a;
+  const double w0 = test_support::w2(0, h), pbar = (10 * w0 + 20 * w) / (w0 + w);
+  EXPECT_NEAR(PressureFilterSamePhase::filtered<2>(10, sa, 0.25), 10 + 0.25 * (pbar - 10), 1e-12);
+  EXPECT_DOUBLE_EQ(PressureFilterSamePhase::filtered<2>(10, Sums<2, Term::sums>(), 0.25), 10.0);  // no weight
+}
+
+// On a lattice a linear pressure is unchanged, on a full support and on a half one (next to a
+// wall or an interface), and the particle-to-particle sawtooth is damped.
+TEST(PressureFilter, KeepsALinearFieldAndDampsTheSawtooth) {
+  const double dx = 0.1, h = 1.5 * dx, vol = dx * dx;
+  const WendlandC2<2> kernel(h);
+  using Term = PressureFilterSamePhase::Term<2, WendlandC2<2>>;
+  const Term term{kernel, test_support::w2(0, h)};
+  auto filtered = [&](auto field, int j_min) {  // at the lattice point (0, 0), neighbours with j ≥ j_min
+    const Term::Particle a{field(0, 0), vol, 0};
+    auto s = term.self(a);
+    for (int i = -4; i <= 4; ++i)
+      for (int j = j_min; j <= 4; ++j) {
+        if (i == 0 && j == 0) continue;
+        const double x = i * dx, y = j * dx, r = std::sqrt(x * x + y * y);
+        const PairGeometry<2> g{{-x, -y}, r * r, 0.0, test_support::dw2(r, h) / r};
+        s += term.pair(a, Term::Particle{field(i, j), vol, 0}, g).to_a;
+      }
+    return PressureFilterSamePhase::filtered<2>(a.p, s, 1.0);
+  };
+  const auto linear = [&](int i, int j) { return 100 + 3 * i * dx - 7 * j * dx; };
+  EXPECT_NEAR(filtered(linear, -4), 100.0, 1e-10);
+  EXPECT_NEAR(filtered(linear, 0), 100.0, 1e-10);  // one-sided: the plain average would be off by O(h ∇p)
+  const double saw = filtered([](int i, int) { return (i % 2 == 0) ? 1.0 : -1.0; }, -4);
+  EXPECT_LT(std::abs(saw), 0.5);  // θ = 1: the sawtooth's amplitude at least halved in one step
+}
+
+// The 3-D solve of the moment system (Cramer's rule) against a hand-made system.
+TEST(PressureFilter, SolvesTheMomentSystemIn3D) {
+  Tensor<3> a;
+  a.row[0] = {2, 1, 0};
+  a.row[1] = {0, 3, 1};
+  a.row[2] = {1, 0, 4};
+  const Vec<3> x{1, -2, 0.5};
+  const Vec<3> b{2 * 1 + 1 * -2 + 0, 0 + 3 * -2 + 0.5, 1 + 0 + 4 * 0.5};
+  const Vec<3> got = PressureFilterSamePhase::solve<3>(a, b);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], x[k], 1e-12);
 }
 
 }  // namespace

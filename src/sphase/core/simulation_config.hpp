@@ -25,6 +25,7 @@ enum class SchemeKind { WcsphHuAdams2006, ProjectionPps, ProjectionGps };
 /// Settings of the projection schemes.
 struct ProjectionConfig {
   bool density_correction = false;       // a second projection that moves particles back to ρ0 (Szewc et al. 2012)
+  Real pressure_filter = 0.05;           // GPS: θ of the same-phase filter of the accumulated pressure (physics/projection/pressure_filter_same_phase.hpp)
   std::string solver = "bicgstab_ilut";  // linear/sparse_solver.hpp method name
   Real tolerance = 1e-8;                 // relative residual of the Poisson solves [-]
   int max_iterations = 1000;             // Krylov iterations at most per solve

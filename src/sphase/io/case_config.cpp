@@ -530,10 +530,15 @@ SimulationConfig read_case(CaseDocument& doc) {
     const std::string name = sch->choice("name", {"wcsph", "isph_pps", "isph_gps"}, std::string("wcsph"));
     c.scheme = name == "isph_pps" ? SchemeKind::ProjectionPps : (name == "isph_gps" ? SchemeKind::ProjectionGps : SchemeKind::WcsphHuAdams2006);
     if (!c.projection_scheme()) {
-      for (const char* k : {"density_correction", "pressure_solver"})
+      for (const char* k : {"density_correction", "pressure_solver", "pressure_filter"})
         if (sch->has(k)) sch->fail(k, "is used only by the projection schemes (scheme.name = \"isph_pps\" or \"isph_gps\")");
     } else {
       c.projection.density_correction = sch->boolean("density_correction", false);
+      if (c.scheme == SchemeKind::ProjectionGps)
+        c.projection.pressure_filter = sch->real("pressure_filter", 0.05, Range::between(0.0, 1.0));
+      else if (sch->has("pressure_filter"))
+        sch->fail("pressure_filter", "is used only by scheme.name = \"isph_gps\", whose pressure accumulates over the steps; "
+                                     "\"isph_pps\" solves for the pressure afresh every step");
       c.projection.solver = std::string(linear::method_name(linear::default_method(c.dim)));
       if (auto ps = sch->optional_table("pressure_solver")) {
         std::vector<std::string> methods;

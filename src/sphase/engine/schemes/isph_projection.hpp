@@ -18,7 +18,10 @@
 //                 u* = uⁿ + Δt (a* − ∇pⁿ/ρ);  solve ∇·(∇φ/ρ) = ∇·u*/Δt (walls: homogeneous
 //                 Neumann, since the walls' pⁿ already carries the body force);
 //                 uⁿ⁺¹ = u* − Δt (∇φ/ρ) (difference form, physics/projection/potential_gradient.hpp);
-//                 pⁿ⁺¹ = pⁿ + φ − μ ∇·u*
+//                 pⁿ⁺¹ = pⁿ + φ − μ ∇·u*, then relaxed by θ towards its linearly corrected
+//                 same-phase average (scheme.pressure_filter, physics/projection/pressure_filter_same_phase.hpp:
+//                 the accumulation otherwise amplifies a sawtooth that the wide gradient barely
+//                 sees; at density ratio 1000 it grew until the run collapsed)
 //   drift         xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹ (semi-implicit Euler, first order in time)
 //   [density correction, Szewc, Pozorski & Minier 2012: the summation density ρ* at xⁿ⁺¹;
 //    solve Δt² ∇·(∇ψ/ρ) = (ρ0 − ρ*)/ρ0 (Neumann walls); x −= Δt² ∇ψ/ρ. The velocity keeps
@@ -47,6 +50,7 @@
 #include "sphase/engine/schemes/wcsph_hu_adams2006.hpp"
 #include "sphase/linear/sparse_solver.hpp"
 #include "sphase/physics/projection/potential_gradient.hpp"
+#include "sphase/physics/projection/pressure_filter_same_phase.hpp"
 #include "sphase/physics/projection/pressure_poisson_cummins_rudman1999.hpp"
 
 namespace sphase {
@@ -90,7 +94,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     return m;
   }
 
-  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : Base(cfg, kernel) {
+  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : Base(cfg, kernel), kernel_(kernel) {
     SPHASE_REQUIRE(cfg.projection_scheme(), "internal: a projection scheme for a WCSPH case");
     SPHASE_REQUIRE(cfg.density == DensityMethod::Summation, "a projection scheme needs particles.density = \"summation\"");
     SPHASE_REQUIRE(!cfg.heat.enabled || !cfg.heat.conduction_only, "a conduction-only case has no flow to project");
@@ -545,6 +549,17 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, f.p[i]);
     const Real shift = s.cfg.background_pressure - lo;
     for (std::size_t i = 0; i < n; ++i) f.p[i] += shift;
+    const Real theta = s.cfg.projection.pressure_filter;
+    if (theta > 0) {
+      filtered_.resize(n);
+      Real* out = filtered_.data();
+      const Real* p = f.p.data();
+      using Filter = PressureFilterSamePhase::Term<D, Kernel>;
+      kept_pass(s, Filter{kernel_, this->w_self_}, [&](std::size_t i, const auto& sum) {
+        out[i] = PressureFilterSamePhase::filtered<D>(p[i], sum, theta);
+      });
+      std::copy(filtered_.begin(), filtered_.end(), f.p.begin());
+    }
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) f.v[i] -= dt * pressure_scratch_[i];
   }
@@ -586,6 +601,8 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     }
   }
 
+  Kernel kernel_;  // the filter's W
+  std::vector<Real> filtered_;
   std::unique_ptr<linear::SparseSolver> solver_;
   // Largest |ρ*/ρ0 − 1| below which the density correction has nothing to do.
   static constexpr Real kDensityAtRest = 1e-9;
