@@ -29,8 +29,10 @@ sphase_add_validation_with(hydrostatic_tank_isph_gps_dc hydrostatic_tank 300 val
                            --set scheme.name=isph_gps --set scheme.density_correction=true)
 # Liquid under gas at density ratio 1000 with the pressure projection: the case's density-weighted
 # pressure term gives the harmonic-mean Poisson operator and per-phase wall pressures (about
-# 3.5 min on one thread; the gauge projection is unstable there: docs/validation.md).
+# 3.5 min on one thread), and with the gauge projection, which its pressure filter keeps stable
+# there (about 3.5 min; unstable at t = 0.42 with scheme.pressure_filter = 0: docs/validation.md).
 sphase_add_validation_with(hydrostatic_gas_liquid_isph_pps hydrostatic_gas_liquid 900 validation --set scheme.name=isph_pps)
+sphase_add_validation_with(hydrostatic_gas_liquid_isph_gps hydrostatic_gas_liquid 900 validation --set scheme.name=isph_gps)
 # The paper's Rayleigh-Taylor case with the gauge projection (about 60 s on 2 threads).
 sphase_add_validation_with(rayleigh_taylor_isph_gps rayleigh_taylor 1200 validation --set scheme.name=isph_gps)
 # All five side by side, PPS without the correction included (it blows up at t = 4.4: docs/validation.md).
