@@ -17,8 +17,9 @@
 // mode relative to L, the accumulation amplifies it. At density ratio 1000 this is a sawtooth
 // along the liquid's top row that grew by about 1.4 % per step until the run collapsed
 // (docs/projection.md). This is the decoupled-mode instability of approximate projections,
-// which are stabilised with a filter of the pressure (cf. Rider 1998, Int. J. Numer. Meth.
-// Fluids 28:789; Almgren, Bell & Crutchfield 2000, SIAM J. Sci. Comput. 22:1139).
+// which are stabilised with a filter of the pressure (cf. Almgren, Bell & Crutchfield 2000,
+// SIAM J. Sci. Comput. 22:1139, on approximate projections; Ren, Liu & Zhang 2007, Commun.
+// Comput. Phys. 2:746, a pressure filter against odd-even decoupling on collocated grids).
 //
 // Properties: a constant and a linear p are unchanged (the hydrostatic pressure of each phase,
 // the level); on a lattice the sawtooth of spacing dx has g = 0 and is damped by θ per step.
