@@ -22,7 +22,8 @@
 // Comput. Phys. 2:746, a pressure filter against odd-even decoupling on collocated grids).
 //
 // Properties: a constant and a linear p are unchanged (the hydrostatic pressure of each phase,
-// the level); on a lattice the sawtooth of spacing dx has g = 0 and is damped by θ per step.
+// the level); on a lattice the sawtooth of spacing dx has g = 0 and a p̄ of at most half its
+// amplitude, so it loses at least θ/2 of its amplitude per step.
 // Averaging within one phase keeps a pressure jump at an interface (a drop's Laplace jump, the
 // change of slope between liquid and gas). The walls take no part. Where A is singular (fewer
 // than D independent neighbours of the phase) g = 0: the plain average.
