@@ -64,6 +64,9 @@ sphase_add_validation(square_droplet 300 validation)
 sphase_add_validation(square_droplet_ratio1000 600 validation)
 # The 3-D Laplace check: the cube-to-sphere droplet at 20^3 (about 30 s on one thread), same 3 % target as at 30^3.
 sphase_add_validation_with(cube_to_sphere_20 cube_to_sphere 900 validation --set particles.resolution=20)
+# The same with the gauge projection (3 % at 20³: −1.03 % measured; about 80 s on one thread).
+sphase_add_validation_with(cube_to_sphere_20_isph_gps cube_to_sphere 900 validation --set particles.resolution=20
+                           --set scheme.name=isph_gps)
 # Hysing et al. (2009) test case 1 at its coarsest spacing 1/40 (about 20 s on one thread): the
 # times of the extrema miss their 5 % at every spacing, and at 1/40 the max rise velocity its
 # 2 % (docs/validation.md): run by hand (validation/hysing_case1.sh).
