@@ -346,7 +346,7 @@ TEST(PressureFilter, KeepsALinearFieldAndDampsTheSawtooth) {
   EXPECT_LT(std::abs(saw), 0.5);  // θ = 1: the sawtooth's amplitude at least halved in one step
 }
 
-// The 3-D solve of the moment system (Cramer's rule) against a hand-made system.
+// The 3-D solve of the filter's moment system (core/tensor.hpp, Cramer's rule) against a hand-made system.
 TEST(PressureFilter, SolvesTheMomentSystemIn3D) {
   Tensor<3> a;
   a.row[0] = {2, 1, 0};
@@ -354,7 +354,7 @@ TEST(PressureFilter, SolvesTheMomentSystemIn3D) {
   a.row[2] = {1, 0, 4};
   const Vec<3> x{1, -2, 0.5};
   const Vec<3> b{2 * 1 + 1 * -2 + 0, 0 + 3 * -2 + 0.5, 1 + 0 + 4 * 0.5};
-  const Vec<3> got = PressureFilterSamePhase::solve<3>(a, b);
+  const Vec<3> got = solve_rows(a, b);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], x[k], 1e-12);
 }
 

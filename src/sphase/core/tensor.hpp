@@ -2,6 +2,7 @@
 // D × D tensor stored as D vectors, for gradients of vector fields: t.row[k] is ∂_k of the
 // field, so t.row[k][i] = ∂u_i/∂x_k.
 #include <array>
+#include <cmath>
 #include <string_view>
 
 #include "sphase/core/types.hpp"
@@ -34,6 +35,38 @@ struct Tensor {
     return t;
   }
 };
+
+/// x with Σ_j t.row[k][j] x_j = b_k for every k (the rows as the rows of a matrix), or 0 where
+/// that matrix is singular (|det| ≤ 1e-12).
+template <int D>
+inline Vec<D> solve_rows(const Tensor<D>& a, const Vec<D>& b) {
+  const auto& r = a.row;
+  Vec<D> x{};
+  if constexpr (D == 1) {
+    if (std::abs(r[0][0]) > 1e-12) x[0] = b[0] / r[0][0];
+  } else if constexpr (D == 2) {
+    const Real det = r[0][0] * r[1][1] - r[0][1] * r[1][0];
+    if (std::abs(det) > 1e-12) {
+      x[0] = (b[0] * r[1][1] - r[0][1] * b[1]) / det;
+      x[1] = (r[0][0] * b[1] - b[0] * r[1][0]) / det;
+    }
+  } else {
+    const Real c00 = r[1][1] * r[2][2] - r[1][2] * r[2][1], c01 = r[1][2] * r[2][0] - r[1][0] * r[2][2],
+               c02 = r[1][0] * r[2][1] - r[1][1] * r[2][0];
+    const Real det = r[0][0] * c00 + r[0][1] * c01 + r[0][2] * c02;
+    if (std::abs(det) > 1e-12) {
+      // Cramer's rule: x = adj(A) b / det.
+      const Real c10 = r[0][2] * r[2][1] - r[0][1] * r[2][2], c11 = r[0][0] * r[2][2] - r[0][2] * r[2][0],
+                 c12 = r[0][1] * r[2][0] - r[0][0] * r[2][1];
+      const Real c20 = r[0][1] * r[1][2] - r[0][2] * r[1][1], c21 = r[0][2] * r[1][0] - r[0][0] * r[1][2],
+                 c22 = r[0][0] * r[1][1] - r[0][1] * r[1][0];
+      x[0] = (c00 * b[0] + c10 * b[1] + c20 * b[2]) / det;
+      x[1] = (c01 * b[0] + c11 * b[1] + c21 * b[2]) / det;
+      x[2] = (c02 * b[0] + c12 * b[1] + c22 * b[2]) / det;
+    }
+  }
+  return x;
+}
 
 /// (u_b − u_a) ⊗ (V ∇W) as a gradient contribution: row k = V ∂_k W (u_b − u_a).
 template <int D>

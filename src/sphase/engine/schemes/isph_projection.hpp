@@ -94,7 +94,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     return m;
   }
 
-  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : Base(cfg, kernel), kernel_(kernel) {
+  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : Base(cfg, kernel) {
     SPHASE_REQUIRE(cfg.projection_scheme(), "internal: a projection scheme for a WCSPH case");
     SPHASE_REQUIRE(cfg.density == DensityMethod::Summation, "a projection scheme needs particles.density = \"summation\"");
     SPHASE_REQUIRE(!cfg.heat.enabled || !cfg.heat.conduction_only, "a conduction-only case has no flow to project");
@@ -555,7 +555,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       Real* out = filtered_.data();
       const Real* p = f.p.data();
       using Filter = PressureFilterSamePhase::Term<D, Kernel>;
-      kept_pass(s, Filter{kernel_, this->w_self_}, [&](std::size_t i, const auto& sum) {
+      kept_pass(s, Filter{s.kernel, this->w_self_}, [&](std::size_t i, const auto& sum) {
         out[i] = PressureFilterSamePhase::filtered<D>(p[i], sum, theta);
       });
       std::copy(filtered_.begin(), filtered_.end(), f.p.begin());
@@ -601,7 +601,6 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     }
   }
 
-  Kernel kernel_;  // the filter's W
   std::vector<Real> filtered_;
   std::unique_ptr<linear::SparseSolver> solver_;
   // Largest |ρ*/ρ0 − 1| below which the density correction has nothing to do.

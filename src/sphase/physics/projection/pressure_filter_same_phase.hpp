@@ -47,43 +47,12 @@ struct phase_moment_matrix { template <int D> using type = Tensor<D>; static con
 }  // namespace sum
 
 struct PressureFilterSamePhase {
-  /// x with A x = b (A row k = A_k·), or 0 where A is singular.
-  template <int D>
-  static Vec<D> solve(const Tensor<D>& a, const Vec<D>& b) {
-    const auto& r = a.row;
-    Vec<D> x{};
-    if constexpr (D == 1) {
-      if (std::abs(r[0][0]) > 1e-12) x[0] = b[0] / r[0][0];
-    } else if constexpr (D == 2) {
-      const Real det = r[0][0] * r[1][1] - r[0][1] * r[1][0];
-      if (std::abs(det) > 1e-12) {
-        x[0] = (b[0] * r[1][1] - r[0][1] * b[1]) / det;
-        x[1] = (r[0][0] * b[1] - b[0] * r[1][0]) / det;
-      }
-    } else {
-      const Real c00 = r[1][1] * r[2][2] - r[1][2] * r[2][1], c01 = r[1][2] * r[2][0] - r[1][0] * r[2][2],
-                 c02 = r[1][0] * r[2][1] - r[1][1] * r[2][0];
-      const Real det = r[0][0] * c00 + r[0][1] * c01 + r[0][2] * c02;
-      if (std::abs(det) > 1e-12) {
-        // Cramer's rule: x = adj(A) b / det.
-        const Real c10 = r[0][2] * r[2][1] - r[0][1] * r[2][2], c11 = r[0][0] * r[2][2] - r[0][2] * r[2][0],
-                   c12 = r[0][1] * r[2][0] - r[0][0] * r[2][1];
-        const Real c20 = r[0][1] * r[1][2] - r[0][2] * r[1][1], c21 = r[0][2] * r[1][0] - r[0][0] * r[1][2],
-                   c22 = r[0][0] * r[1][1] - r[0][1] * r[1][0];
-        x[0] = (c00 * b[0] + c10 * b[1] + c20 * b[2]) / det;
-        x[1] = (c01 * b[0] + c11 * b[1] + c21 * b[2]) / det;
-        x[2] = (c02 * b[0] + c12 * b[1] + c22 * b[2]) / det;
-      }
-    }
-    return x;
-  }
-
   /// The filtered pressure of a particle from its sums.
   template <int D, class S>
   static Real filtered(Real p, const S& sum, Real theta) {
     const Real w = sum.template get<sum::phase_weight>();
     if (!(w > 0)) return p;
-    const Vec<D> g = solve<D>(sum.template get<sum::phase_moment_matrix>(), sum.template get<sum::phase_pressure_gradient>());
+    const Vec<D> g = solve_rows(sum.template get<sum::phase_moment_matrix>(), sum.template get<sum::phase_pressure_gradient>());
     const Real pbar = (sum.template get<sum::phase_pressure_weight>() - dot(sum.template get<sum::phase_weight_moment>(), g)) / w;
     return p + theta * (pbar - p);
   }
