@@ -251,3 +251,53 @@ TEST(HeatTransfer, ReferenceDensityFollowsTemperature) {
   EXPECT_DOUBLE_EQ(ThermalReferenceDensitySzewc2011::pressure(e, 1000, beta, T, Tref), e.pressure(1000 / 0.97));
   EXPECT_GT(ThermalReferenceDensitySzewc2011::pressure(e, 1000, beta, T, Tref), 0);  // warm fluid at rho0 is compressed
 }
+
+TEST(WallHeatFlux, LocalNusseltOfAGivenFieldByTheMethodOfPlanes) {
+  // The fluid of a unit box at rest with T = (1 − x) g(y), g = 1 + ½ cos 2πy (zero slope at the
+  // adiabatic top and bottom, so that their even continuation is consistent with it), hot wall
+  // x = 0 at T = g(y), cold wall x = 1 at T = 0. The heat flux into the cold wall is
+  // −k ∂T/∂x = k g(y), so with L = k = ΔT = 1 the local Nusselt number there is g(y): its bin
+  // means over bins of one spacing are (1/dx) ∫ g dy, hand-computed below. The method of planes
+  // must give every bin, the two end bins included, within 1 %, and the bins must sum to the
+  // side's total; binning each wall particle's heat at its own position loses the corner
+  // particles' heat from the end bins (measured: −26 % in each end bin at this spacing).
+  const double dx = 0.02;
+  SimulationConfig c = two_material_config(dx);
+  c.phases.resize(1);
+  c.phases[0].conductivity = 1;
+  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*cos(2*pi*y)", 0};
+  c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+  c.regions = {RegionConfig{}};
+  c.regions[0].min = {0, 0};
+  c.regions[0].max = {1, 1};
+  c.heat.initial_temperature = "(1 - x)*(1 + 0.5*cos(2*pi*y))";
+  CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  const double h = s.kernel().h;
+  const std::vector<Real> k{1.0};
+  const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
+  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02);
+  const auto by_particle = wall_nusselt<2>(s.walls(), inflow, 1, 1, 0, 1, dx, 1, 1, 1);
+  const auto planes =
+      wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 1, 1.0, 1, 0, 1, dx, 1, 1, 1);
+  ASSERT_EQ(planes.nu.size(), 50u);
+  const double pi = std::acos(-1.0);
+  double worst = 0, worst_particle_inner = 0, sum = 0;
+  for (std::size_t b = 0; b < planes.nu.size(); ++b) {
+    const double y0 = b * dx, y1 = y0 + dx;
+    const double exact = 1 + 0.5 * (std::sin(2 * pi * y1) - std::sin(2 * pi * y0)) / (2 * pi * dx);
+    worst = std::max(worst, std::abs(planes.nu[b] / exact - 1));
+    if (b > 0 && b + 1 < planes.nu.size()) worst_particle_inner = std::max(worst_particle_inner, std::abs(by_particle.nu[b] / exact - 1));
+    sum += planes.nu[b] * dx;
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_NEAR(sum, planes.mean, 1e-12);
+  EXPECT_NEAR(planes.mean, by_particle.mean, 1e-12);
+  EXPECT_NEAR(planes.mean, 1.0, 0.02);
+  // The wall-particle binning's end bins lack the corner particles' heat.
+  const double exact0 = 1 + 0.5 * std::sin(2 * pi * dx) / (2 * pi * dx);
+  EXPECT_LT(by_particle.nu.front(), 0.9 * exact0);
+  RecordProperty("worst_bin_error_planes", std::to_string(worst));
+  std::printf("method of planes: worst bin %.4f; end bins %.4f %.4f against %.4f; wall-particle bins %.4f %.4f, worst inner bin %.4f\n",
+              worst, planes.nu.front(), planes.nu.back(), exact0, by_particle.nu.front(), by_particle.nu.back(), worst_particle_inner);
+}

@@ -3,7 +3,7 @@
 (1983) extrema, and the temperature and velocity fields.
 
 usage: heated_cavity.py DIR  -> DIR/heated_cavity.png
-  DIR/nusselt_cold_wall.csv  y,nu_cold,nu_hot_mirrored
+  DIR/nusselt_cold_wall.csv  y,nu_cold,nu_hot_mirrored[,nu_cold_by_wall_particle]
   DIR/fields.csv             x,y,u,v,T (particles)
   DIR/cavity_meta.csv        key,value with title (optional)
 """
@@ -21,6 +21,9 @@ def main():
     a = ax[0]
     a.plot(nu["nu_cold"], nu["y"], "o-", ms=3, label="sphase, cold wall")
     a.plot(nu["nu_hot_mirrored"], nu["y"], "x", ms=3, color="C2", label="sphase, hot wall at 1 - y")
+    if "nu_cold_by_wall_particle" in nu:
+        a.plot(nu["nu_cold_by_wall_particle"], nu["y"], ":", lw=1, color="C3",
+               label="cold wall, heat binned at each wall particle")
     a.plot([7.717], [1 - 0.081], "s", color="k", ms=7, label="de Vahl Davis Nu max (7.717)")
     a.plot([0.729], [0.0], "D", color="k", ms=6, label="de Vahl Davis Nu min (0.729)")
     a.set_xlabel("local Nu")

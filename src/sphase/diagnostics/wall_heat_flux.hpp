@@ -4,10 +4,16 @@
 // it. The wall heat flux is what the discrete energy equation actually exchanges with the wall,
 // so the mean Nusselt number is consistent with the heat balance of the fluid:
 //   Q_w = −Σ_a Q_aw  (heat into wall particle w) [W] (per unit depth in 2-D),
-//   q(s) = Σ_{w in the bin of s} Q_w / Δs  along the side's tangential coordinate s [W/m],
-//   Nu(s) = q(s) L / (k ΔT),  Nu_mean = Σ_w Q_w L / (k ΔT A_side)  (A_side: side length in 2-D).
-// Corner particles, which carry the side's condition but lie beyond its extent, count in the
-// mean and in no local bin.
+//   Nu_mean = Σ_w Q_w L / (k ΔT A_side)  (A_side: side length in 2-D).
+// The local flux q(s) [W/m] along the side's tangential coordinate s is taken by the method of
+// planes (Todd, Daivis & Evans 1995, Phys. Rev. E 52, 1627): the heat −Q_aw of each fluid–wall
+// pair is placed where the line between the two particles crosses the wall surface, shared
+// between the two bins whose centres bracket that point (cloud-in-cell), q(s) = heat of the bin
+// / Δs, Nu(s) = q(s) L / (k ΔT). Pairs that cross the surface's plane beyond the side's extent
+// count in the end bin. (wall_nusselt bins each wall particle's heat at its own position
+// instead: on a lattice it gives the same interior bins, but it loses the heat of the corner
+// particles, which lie beyond the side's extent, from the end bins: 0.8 % of a heated cavity's
+// heat at 60 × 60, and −26 % in each end bin of the unit test's field.)
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -41,6 +47,55 @@ std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, co
   return q;
 }
 
+/// Heat from the fluid into wall side `side` (2 axis + 0 min / 1 max) through the surface
+/// elements of width ds over [lo, hi] of axis `along`, by the method of planes: each pair's heat
+/// (as in wall_heat_inflow) at the point where the line from the fluid particle to the wall
+/// particle crosses the side's plane at `plane`, shared between the two nearest bins
+/// (cloud-in-cell), beyond the side's extent in the end bin, or wrapped into
+/// [lo, hi) where `along` is periodic with that period [W] (per unit depth in 2-D; in 3-D summed
+/// over the other tangential direction).
+template <int D, class Kernel>
+std::vector<Real> wall_heat_through_surface(const FluidSet<D>& f, const WallSet<D>& w, const CellList<D>& fluid_cells,
+                                            const Kernel& kernel, const std::vector<Real>& k, Real eta2, Real volume_scale2,
+                                            int side, Real plane, int along, Real lo, Real hi, Real ds,
+                                            bool periodic = false) {
+  const int nb = std::max(1, static_cast<int>(std::lround((hi - lo) / ds)));
+  const int axis = side / 2;
+  std::vector<Real> q(static_cast<std::size_t>(nb), 0);
+  // Serial over the wall particles in storage order: the sums do not depend on the threads.
+  for (std::size_t kw = 0; kw < w.size(); ++kw) {
+    if (w.thermal_side[kw] != side) continue;
+    fluid_cells.for_each_neighbor(w.x[kw], f.x, kernel.support(), [&](std::uint32_t a, const Vec<D>& r_wa, Real r2) {
+      Real wv, fv;
+      kernel.value_and_derivative_over_r(std::sqrt(r2), wv, fv);
+      const Vec<D> r = -r_wa;  // r_aw
+      const Real ka = ConductionClearyMonaghan1999::pair_conductivity(k[static_cast<std::size_t>(f.phase[a])], w.conductivity[kw]);
+      const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
+                        2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
+      // The fluid particle's image next to the wall particle is x_w − r_wa; the line from it to
+      // x_w crosses the plane at the fraction t of its length.
+      const Real xa = w.x[kw][axis] - r_wa[axis];
+      const Real span = w.x[kw][axis] - xa;
+      const Real t = span != 0 ? std::clamp((plane - xa) / span, Real(0), Real(1)) : Real(0);
+      Real s = w.x[kw][along] - (1 - t) * r_wa[along];
+      if (periodic) s -= (hi - lo) * std::floor((s - lo) / (hi - lo));
+      // Cloud-in-cell: the heat is shared between the two bins whose centres bracket the
+      // crossing, in proportion to its distance from each (beyond the outer centres, all in the
+      // end bin), so that the local flux does not jump as a crossing moves over a bin boundary
+      // (a crossing exactly on a boundary, which a lattice makes common, counts half in each).
+      const Real heat = -volume_scale2 * q_aw;
+      const Real u = (s - lo) / ds - Real(0.5);
+      const Real fl = std::floor(u);
+      const Real frac = u - fl;
+      const int b0 = static_cast<int>(fl);
+      const auto bin = [&](int b) { return static_cast<std::size_t>(periodic ? (b % nb + nb) % nb : std::clamp(b, 0, nb - 1)); };
+      q[bin(b0)] += (1 - frac) * heat;
+      q[bin(b0 + 1)] += frac * heat;
+    });
+  }
+  return q;
+}
+
 struct WallNusselt {
   std::vector<Real> s, nu;  // bin centres along the tangential axis, local Nu
   Real mean = 0;            // mean Nu over the side
@@ -48,7 +103,8 @@ struct WallNusselt {
 };
 
 /// Local and mean Nusselt number of wall side `side` (2 axis + 0 min / 1 max) along axis
-/// `along`: heat into the wall counts positive (a cold wall). L, k, ΔT: the reference length,
+/// `along`, each wall particle's heat binned at its own position (a cross-check; the local flux
+/// is wall_nusselt_through_surface's): heat into the wall counts positive (a cold wall). L, k, ΔT: the reference length,
 /// conductivity and temperature difference; bins of width ds over [lo, hi] of `along`; in 3-D
 /// the other tangential direction is summed over (divide by its extent: `depth`).
 template <int D>
@@ -70,6 +126,25 @@ WallNusselt wall_nusselt(const WallSet<D>& w, const std::vector<Real>& inflow, i
     out.nu.push_back(q[static_cast<std::size_t>(b)] / (ds * depth) * L / (k * dT));
   }
   out.mean = out.total / ((hi - lo) * depth) * L / (k * dT);
+  return out;
+}
+
+/// Local and mean Nusselt number of wall side `side` by the method of planes
+/// (wall_heat_through_surface for the local bins; the mean, as in wall_nusselt, from the total
+/// heat into the side's wall particles, which the bins sum to).
+template <int D, class Kernel>
+WallNusselt wall_nusselt_through_surface(const FluidSet<D>& f, const WallSet<D>& w, const CellList<D>& fluid_cells,
+                                         const Kernel& kernel, const std::vector<Real>& k, Real eta2, Real volume_scale2,
+                                         int side, Real plane, int along, Real lo, Real hi, Real ds, Real L, Real kref,
+                                         Real dT, Real depth = 1) {
+  const auto q = wall_heat_through_surface<D>(f, w, fluid_cells, kernel, k, eta2, volume_scale2, side, plane, along, lo, hi, ds);
+  WallNusselt out;
+  for (std::size_t b = 0; b < q.size(); ++b) {
+    out.s.push_back(lo + (static_cast<Real>(b) + 0.5) * ds);
+    out.nu.push_back(q[b] / (ds * depth) * L / (kref * dT));
+    out.total += q[b];
+  }
+  out.mean = out.total / ((hi - lo) * depth) * L / (kref * dT);
   return out;
 }
 

@@ -725,21 +725,25 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
   // bin one spacing wide by a few per cent as particles pass): the wall Nusselt numbers and the
   // mid-line velocities are averaged over one more steady window after the steady state,
   // sampled every 50 steps (the run's own end state is the first sample).
-  WallNusselt cold, hot;
+  WallNusselt cold, hot, cold_particle;
   std::vector<Sample<D>> vline, hline;
   int samples = 0;
   auto sample = [&] {
-    const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h,
-                                            ConductionClearyMonaghan1999::volume_scale2<D>(s.kernel(), cfg.dx));
-    const auto c = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
-    const auto ho = wall_nusselt<D>(w, inflow, 0, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+    const Real s02 = ConductionClearyMonaghan1999::volume_scale2<D>(s.kernel(), cfg.dx);
+    const auto c = wall_nusselt_through_surface<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 1,
+                                                   cfg.domain_max[0], 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+    const auto ho = wall_nusselt_through_surface<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 0,
+                                                    cfg.domain_min[0], 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
+    // Cross-check: each wall particle's heat binned at its own position.
+    const auto inflow = wall_heat_inflow<D>(f, w, s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02);
+    const auto cp = wall_nusselt<D>(w, inflow, 1, 1, cfg.domain_min[1], cfg.domain_max[1], cfg.dx, L, k[0], 1.0);
     // Mid-line velocities (Shepard interpolation, 401 points).
     const auto vl = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.5, 0.0}}, Vec<D>{{0.5, 1.0}}, 401);
     const auto hl = sample_line<D>(f, s.fluid_cells(), s.kernel(), Vec<D>{{0.0, 0.5}}, Vec<D>{{1.0, 0.5}}, 401);
     if (samples == 0) {
-      cold = c; hot = ho; vline = vl; hline = hl;
+      cold = c; hot = ho; cold_particle = cp; vline = vl; hline = hl;
     } else {
-      for (std::size_t b = 0; b < c.nu.size(); ++b) { cold.nu[b] += c.nu[b]; hot.nu[b] += ho.nu[b]; }
+      for (std::size_t b = 0; b < c.nu.size(); ++b) { cold.nu[b] += c.nu[b]; hot.nu[b] += ho.nu[b]; cold_particle.nu[b] += cp.nu[b]; }
       cold.mean += c.mean; hot.mean += ho.mean;
       for (std::size_t i = 0; i < vl.size(); ++i) { vline[i].v += vl[i].v; hline[i].v += hl[i].v; }
     }
@@ -752,7 +756,7 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
     if (n % 50 == 0) sample();
   }
   const Real inv = Real(1) / samples;
-  for (std::size_t b = 0; b < cold.nu.size(); ++b) { cold.nu[b] *= inv; hot.nu[b] *= inv; }
+  for (std::size_t b = 0; b < cold.nu.size(); ++b) { cold.nu[b] *= inv; hot.nu[b] *= inv; cold_particle.nu[b] *= inv; }
   cold.mean *= inv; hot.mean *= inv;
   for (std::size_t i = 0; i < vline.size(); ++i) { vline[i].v *= inv; hline[i].v *= inv; }
   std::printf("%s: averaged over %d samples from t* = %.4g to %.4g\n", ctx.name.c_str(), samples, t_end - cfg.steady_window, s.time());
@@ -771,9 +775,18 @@ std::vector<Check> heated_cavity(Context& ctx, const io::LoadedCase& lc) {
               "(68.59 at 0.066); Wan et al. (2001) Nu mean 4.598 (REFERENCES.md: from memory)\n",
               ctx.name.c_str(), cold.mean, -hot.mean, (cold.mean + hot.mean) / cold.mean, nu_max, y_nu_max, nu_min, u_max, y_u,
               v_max, x_v);
+  {
+    std::size_t jmax = 0;
+    for (std::size_t b = 0; b < cold_particle.nu.size(); ++b)
+      if (cold_particle.nu[b] > cold_particle.nu[jmax]) jmax = b;
+    std::printf("%s: cross-check, each wall particle's heat binned at its own position: Nu_max %.4f at y = %.4f, Nu_min %.4f\n",
+                ctx.name.c_str(), cold_particle.nu[jmax], cold_particle.s[jmax],
+                *std::min_element(cold_particle.nu.begin(), cold_particle.nu.end()));
+  }
   std::vector<std::vector<double>> rows;
-  for (std::size_t b = 0; b < cold.nu.size(); ++b) rows.push_back({cold.s[b], cold.nu[b], -hot.nu[cold.nu.size() - 1 - b]});
-  write_csv(ctx.output / "nusselt_cold_wall.csv", "y,nu_cold,nu_hot_mirrored", rows);
+  for (std::size_t b = 0; b < cold.nu.size(); ++b)
+    rows.push_back({cold.s[b], cold.nu[b], -hot.nu[cold.nu.size() - 1 - b], cold_particle.nu[b]});
+  write_csv(ctx.output / "nusselt_cold_wall.csv", "y,nu_cold,nu_hot_mirrored,nu_cold_by_wall_particle", rows);
   rows.clear();
   for (std::size_t i = 0; i < f.size(); ++i) rows.push_back({f.x[i][0], f.x[i][1], f.v[i][0], f.v[i][1], f.T[i]});
   write_csv(ctx.output / "fields.csv", "x,y,u,v,T", rows);
