@@ -301,3 +301,42 @@ TEST(WallHeatFlux, LocalNusseltOfAGivenFieldByTheMethodOfPlanes) {
   std::printf("method of planes: worst bin %.4f; end bins %.4f %.4f against %.4f; wall-particle bins %.4f %.4f, worst inner bin %.4f\n",
               worst, planes.nu.front(), planes.nu.back(), exact0, by_particle.nu.front(), by_particle.nu.back(), worst_particle_inner);
 }
+
+TEST(WallHeatFlux, BoundaryLayerProfileIsExchangedToFirstOrder) {
+  // A thermal boundary layer on the cold wall x = 1: T = 1 − exp(−s/δ), s = 1 − x, whose exact
+  // flux into the wall gives Nu = 1/δ (L = k = ΔT = 1). The fixed-temperature side's
+  // linear-exact continuation extrapolates the profile with its secant slope between the wall
+  // and the Shepard centroid, so a curved profile exchanges less than its wall gradient, by an
+  // error of first order in dx/δ (measured: −6.8 % at δ = 7.5 dx, −3.6 % at 15 dx; about the
+  // thickness of the heated cavity's thermal layer at the top of its cold wall at 60 × 60 and at
+  // 120 × 120). The test holds it to that: within 8 % and 4 %, and halving with dx/δ.
+  std::array<double, 2> err{};
+  const double delta = 0.125;
+  for (int i = 0; i < 2; ++i) {
+    const int n = 60 * (i + 1);
+    const double dx = 1.0 / n;
+    SimulationConfig c = two_material_config(dx);
+    c.phases.resize(1);
+    c.phases[0].conductivity = 1;
+    for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+    c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1", 0};
+    c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+    c.regions = {RegionConfig{}};
+    c.regions[0].min = {0, 0};
+    c.regions[0].max = {1, 1};
+    c.heat.initial_temperature = "1 - exp(-(1 - x)/0.125)";
+    CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+    const double h = s.kernel().h;
+    const std::vector<Real> k{1.0};
+    const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
+    const auto nu = wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 1,
+                                                    1.0, 1, 0, 1, dx, 1, 1, 1);
+    err[static_cast<std::size_t>(i)] = nu.nu[static_cast<std::size_t>(n / 2)] * delta - 1;
+  }
+  std::printf("boundary layer delta = 0.125: exchanged heat %+.4f at 7.5 dx, %+.4f at 15 dx\n", err[0], err[1]);
+  EXPECT_LT(err[0], 0);
+  EXPECT_GT(err[0], -0.08);
+  EXPECT_LT(err[1], 0);
+  EXPECT_GT(err[1], -0.04);
+  EXPECT_NEAR(err[0] / err[1], 2.0, 0.3);
+}
