@@ -340,3 +340,45 @@ TEST(WallHeatFlux, BoundaryLayerProfileIsExchangedToFirstOrder) {
   EXPECT_GT(err[1], -0.04);
   EXPECT_NEAR(err[0] / err[1], 2.0, 0.3);
 }
+
+TEST(WallHeatFlux, MethodOfPlanesWrapsAlongAPeriodicSide) {
+  // A layer periodic in x between a hot plate y = 0 and a cold plate y = 1 (T = 0), with
+  // T = (1 − y) g(x), g = 1 + ½ sin πx (period 2): the heat into the cold plate is k g(x) per
+  // unit length, so its local Nu is g, and its bin means (1/dx) ∫ g dx are hand-computed below.
+  // The crossings beyond either end of the period wrap round into the bins at the other end.
+  // (Clamped into the end bins instead they give nearly the same here, 1.0167 against 1.0168 in
+  // the first bin: a crossing lies within h/2 of the end, where g is continuous across it.)
+  const double dx = 0.025;
+  SimulationConfig c = two_material_config(dx);
+  c.phases.resize(1);
+  c.phases[0].conductivity = 1;
+  c.domain_max = {2, 1};
+  c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+  c.boundary[1] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.heat.walls[1][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*sin(pi*x)", 0};
+  c.heat.walls[1][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+  c.regions = {RegionConfig{}};
+  c.regions[0].min = {0, 0};
+  c.regions[0].max = {2, 1};
+  c.heat.initial_temperature = "(1 - y)*(1 + 0.5*sin(pi*x))";
+  CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  const double h = s.kernel().h;
+  const std::vector<Real> k{1.0};
+  const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
+  const auto q = wall_heat_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 3, 1.0, 0,
+                                              0, 2, dx, /*periodic=*/true);
+  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02);
+  const auto total = wall_nusselt<2>(s.walls(), inflow, 3, 0, 0, 2, dx, 1, 1, 1);
+  ASSERT_EQ(q.size(), 80u);
+  const double pi = std::acos(-1.0);
+  double sum = 0, worst = 0;
+  for (std::size_t b = 0; b < q.size(); ++b) {
+    const double x0 = b * dx, x1 = x0 + dx;
+    const double exact = 1 + 0.5 * (std::cos(pi * x0) - std::cos(pi * x1)) / (pi * dx);
+    worst = std::max(worst, std::abs(q[b] / dx / exact - 1));
+    sum += q[b];
+  }
+  std::printf("periodic plate: worst bin %.4f, first %.4f, last %.4f\n", worst, q.front() / dx, q.back() / dx);
+  EXPECT_LT(worst, 0.005);
+  EXPECT_NEAR(sum, total.total, 1e-12 * std::abs(total.total));
+}
