@@ -252,6 +252,36 @@ TEST(HeatTransfer, ReferenceDensityFollowsTemperature) {
   EXPECT_GT(ThermalReferenceDensitySzewc2011::pressure(e, 1000, beta, T, Tref), 0);  // warm fluid at rho0 is compressed
 }
 
+namespace {
+
+// A box [0, max] of one phase (k = 1) at rest with the given temperature field, no-slip walls on
+// every side (the wall heat-flux tests set the thermal sides and any periodic axis).
+SimulationConfig given_field_box(double dx, std::array<double, 2> max, const char* temperature) {
+  SimulationConfig c = two_material_config(dx);
+  c.phases.resize(1);
+  c.phases[0].conductivity = 1;
+  c.domain_max = {max[0], max[1]};
+  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  c.regions = {RegionConfig{}};
+  c.regions[0].min = {0, 0};
+  c.regions[0].max = {max[0], max[1]};
+  c.heat.initial_temperature = temperature;
+  return c;
+}
+
+// The wall-flux diagnostics' parameters for a solver: k = 1, η² = (0.01 h)², s0².
+struct FluxParameters {
+  std::vector<Real> k;
+  Real eta2, s02;
+};
+template <class Solver>
+FluxParameters flux_parameters(const Solver& s, double dx) {
+  const double h = s.kernel().h;
+  return {{1.0}, 1e-4 * h * h, ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx)};
+}
+
+}  // namespace
+
 TEST(WallHeatFlux, LocalNusseltOfAGivenFieldByTheMethodOfPlanes) {
   // The fluid of a unit box at rest with T = (1 − x) g(y), g = 1 + ½ cos 2πy (zero slope at the
   // adiabatic top and bottom, so that their even continuation is consistent with it), hot wall
@@ -262,24 +292,15 @@ TEST(WallHeatFlux, LocalNusseltOfAGivenFieldByTheMethodOfPlanes) {
   // side's total; binning each wall particle's heat at its own position loses the corner
   // particles' heat from the end bins (measured: −26 % in each end bin at this spacing).
   const double dx = 0.02;
-  SimulationConfig c = two_material_config(dx);
-  c.phases.resize(1);
-  c.phases[0].conductivity = 1;
-  for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+  SimulationConfig c = given_field_box(dx, {1, 1}, "(1 - x)*(1 + 0.5*cos(2*pi*y))");
   c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*cos(2*pi*y)", 0};
   c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
-  c.regions = {RegionConfig{}};
-  c.regions[0].min = {0, 0};
-  c.regions[0].max = {1, 1};
-  c.heat.initial_temperature = "(1 - x)*(1 + 0.5*cos(2*pi*y))";
   CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
-  const double h = s.kernel().h;
-  const std::vector<Real> k{1.0};
-  const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
-  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02);
+  const auto fp = flux_parameters(s, dx);
+  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02);
   const auto by_particle = wall_nusselt<2>(s.walls(), inflow, 1, 1, 0, 1, dx, 1, 1, 1);
-  const auto planes =
-      wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 1, 1.0, 1, 0, 1, dx, 1, 1, 1);
+  const auto planes = wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02, 1,
+                                                      1.0, 1, 0, 1, dx, 1, 1, 1);
   ASSERT_EQ(planes.nu.size(), 50u);
   const double pi = std::acos(-1.0);
   double worst = 0, worst_particle_inner = 0, sum = 0;
@@ -315,21 +336,12 @@ TEST(WallHeatFlux, BoundaryLayerProfileIsExchangedToFirstOrder) {
   for (int i = 0; i < 2; ++i) {
     const int n = 60 * (i + 1);
     const double dx = 1.0 / n;
-    SimulationConfig c = two_material_config(dx);
-    c.phases.resize(1);
-    c.phases[0].conductivity = 1;
-    for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+    SimulationConfig c = given_field_box(dx, {1, 1}, "1 - exp(-(1 - x)/0.125)");
     c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1", 0};
     c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
-    c.regions = {RegionConfig{}};
-    c.regions[0].min = {0, 0};
-    c.regions[0].max = {1, 1};
-    c.heat.initial_temperature = "1 - exp(-(1 - x)/0.125)";
     CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
-    const double h = s.kernel().h;
-    const std::vector<Real> k{1.0};
-    const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
-    const auto nu = wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 1,
+    const auto fp = flux_parameters(s, dx);
+    const auto nu = wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02, 1,
                                                     1.0, 1, 0, 1, dx, 1, 1, 1);
     err[static_cast<std::size_t>(i)] = nu.nu[static_cast<std::size_t>(n / 2)] * delta - 1;
   }
@@ -349,25 +361,15 @@ TEST(WallHeatFlux, MethodOfPlanesWrapsAlongAPeriodicSide) {
   // (Clamped into the end bins instead they give nearly the same here, 1.0167 against 1.0168 in
   // the first bin: a crossing lies within h/2 of the end, where g is continuous across it.)
   const double dx = 0.025;
-  SimulationConfig c = two_material_config(dx);
-  c.phases.resize(1);
-  c.phases[0].conductivity = 1;
-  c.domain_max = {2, 1};
+  SimulationConfig c = given_field_box(dx, {2, 1}, "(1 - y)*(1 + 0.5*sin(pi*x))");
   c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
-  c.boundary[1] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
   c.heat.walls[1][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*sin(pi*x)", 0};
   c.heat.walls[1][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
-  c.regions = {RegionConfig{}};
-  c.regions[0].min = {0, 0};
-  c.regions[0].max = {2, 1};
-  c.heat.initial_temperature = "(1 - y)*(1 + 0.5*sin(pi*x))";
   CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
-  const double h = s.kernel().h;
-  const std::vector<Real> k{1.0};
-  const Real s02 = ConductionClearyMonaghan1999::volume_scale2<2>(s.kernel(), dx);
-  const auto q = wall_heat_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02, 3, 1.0, 0,
+  const auto fp = flux_parameters(s, dx);
+  const auto q = wall_heat_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02, 3, 1.0, 0,
                                               0, 2, dx, /*periodic=*/true);
-  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), k, 1e-4 * h * h, s02);
+  const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02);
   const auto total = wall_nusselt<2>(s.walls(), inflow, 3, 0, 0, 2, dx, 1, 1, 1);
   ASSERT_EQ(q.size(), 80u);
   const double pi = std::acos(-1.0);

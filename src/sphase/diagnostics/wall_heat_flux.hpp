@@ -24,8 +24,26 @@
 
 namespace sphase {
 
-/// Heat into each wall particle from the fluid [W]; k per phase [W/(m K)], eta2 = (0.01 h)²,
-/// volume_scale2 the conduction term's s0² (lattice_kernel_sum of the kernel at the spacing, squared).
+/// Calls f(r_wa, Q) for every fluid particle a within the kernel support of wall particle kw,
+/// with r_wa = x_w − x_a (nearest periodic image) and Q = −s0² Q_aw the heat the pair carries
+/// into the wall [W]: the conduction term's wall pair (temperature difference and, on a
+/// fixed-flux side, the ghost gradient). k per phase [W/(m K)], eta2 = (0.01 h)², volume_scale2
+/// the conduction term's s0² (lattice_kernel_sum of the kernel at the spacing, squared).
+template <int D, class Kernel, class F>
+void for_each_wall_pair_heat(const FluidSet<D>& f, const WallSet<D>& w, const CellList<D>& fluid_cells, const Kernel& kernel,
+                             const std::vector<Real>& k, Real eta2, Real volume_scale2, std::size_t kw, F&& fn) {
+  fluid_cells.for_each_neighbor(w.x[kw], f.x, kernel.support(), [&](std::uint32_t a, const Vec<D>& r_wa, Real r2) {
+    Real wv, fv;
+    kernel.value_and_derivative_over_r(std::sqrt(r2), wv, fv);
+    const Vec<D> r = -r_wa;  // r_aw
+    const Real ka = ConductionClearyMonaghan1999::pair_conductivity(k[static_cast<std::size_t>(f.phase[a])], w.conductivity[kw]);
+    const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
+                      2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
+    fn(r_wa, -volume_scale2 * q_aw);
+  });
+}
+
+/// Heat into each wall particle from the fluid [W] (arguments as for for_each_wall_pair_heat).
 template <int D, class Kernel>
 std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, const CellList<D>& fluid_cells,
                                    const Kernel& kernel, const std::vector<Real>& k, Real eta2, Real volume_scale2) {
@@ -33,15 +51,7 @@ std::vector<Real> wall_heat_inflow(const FluidSet<D>& f, const WallSet<D>& w, co
   #pragma omp parallel for schedule(static)
   for (std::size_t kw = 0; kw < w.size(); ++kw) {
     Real sum = 0;
-    fluid_cells.for_each_neighbor(w.x[kw], f.x, kernel.support(), [&](std::uint32_t a, const Vec<D>& r_wa, Real r2) {
-      Real wv, fv;
-      kernel.value_and_derivative_over_r(std::sqrt(r2), wv, fv);
-      const Vec<D> r = -r_wa;  // r_aw
-      const Real ka = ConductionClearyMonaghan1999::pair_conductivity(k[static_cast<std::size_t>(f.phase[a])], w.conductivity[kw]);
-      const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
-                        2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
-      sum -= volume_scale2 * q_aw;
-    });
+    for_each_wall_pair_heat<D>(f, w, fluid_cells, kernel, k, eta2, volume_scale2, kw, [&](const Vec<D>&, Real heat) { sum += heat; });
     q[kw] = sum;
   }
   return q;
@@ -62,33 +72,25 @@ std::vector<Real> wall_heat_through_surface(const FluidSet<D>& f, const WallSet<
   const int nb = std::max(1, static_cast<int>(std::lround((hi - lo) / ds)));
   const int axis = side / 2;
   std::vector<Real> q(static_cast<std::size_t>(nb), 0);
+  const auto bin = [&](int b) { return static_cast<std::size_t>(periodic ? (b % nb + nb) % nb : std::clamp(b, 0, nb - 1)); };
   // Serial over the wall particles in storage order: the sums do not depend on the threads.
   for (std::size_t kw = 0; kw < w.size(); ++kw) {
     if (w.thermal_side[kw] != side) continue;
-    fluid_cells.for_each_neighbor(w.x[kw], f.x, kernel.support(), [&](std::uint32_t a, const Vec<D>& r_wa, Real r2) {
-      Real wv, fv;
-      kernel.value_and_derivative_over_r(std::sqrt(r2), wv, fv);
-      const Vec<D> r = -r_wa;  // r_aw
-      const Real ka = ConductionClearyMonaghan1999::pair_conductivity(k[static_cast<std::size_t>(f.phase[a])], w.conductivity[kw]);
-      const Real q_aw = ConductionClearyMonaghan1999::pair_heat(ka, f.vol[a], w.vol[kw], f.T[a] - w.T[kw], r2 * fv, r2, eta2) -
-                        2 * f.vol[a] * w.vol[kw] * w.q[kw] * dot(w.n_in[kw], r) * r2 * fv / (r2 + eta2);
-      // The fluid particle's image next to the wall particle is x_w − r_wa; the line from it to
-      // x_w crosses the plane at the fraction t of its length.
-      const Real xa = w.x[kw][axis] - r_wa[axis];
-      const Real span = w.x[kw][axis] - xa;
-      const Real t = span != 0 ? std::clamp((plane - xa) / span, Real(0), Real(1)) : Real(0);
-      Real s = w.x[kw][along] - (1 - t) * r_wa[along];
+    const Vec<D>& xw = w.x[kw];
+    for_each_wall_pair_heat<D>(f, w, fluid_cells, kernel, k, eta2, volume_scale2, kw, [&](const Vec<D>& r_wa, Real heat) {
+      // The line from the fluid particle's image x_w − r_wa to x_w crosses the plane at the
+      // fraction t of its length.
+      const Real t = r_wa[axis] != 0 ? std::clamp((plane - (xw[axis] - r_wa[axis])) / r_wa[axis], Real(0), Real(1)) : Real(0);
+      Real s = xw[along] - (1 - t) * r_wa[along];
       if (periodic) s -= (hi - lo) * std::floor((s - lo) / (hi - lo));
       // Cloud-in-cell: the heat is shared between the two bins whose centres bracket the
       // crossing, in proportion to its distance from each (beyond the outer centres, all in the
       // end bin), so that the local flux does not jump as a crossing moves over a bin boundary
       // (a crossing exactly on a boundary, which a lattice makes common, counts half in each).
-      const Real heat = -volume_scale2 * q_aw;
       const Real u = (s - lo) / ds - Real(0.5);
       const Real fl = std::floor(u);
       const Real frac = u - fl;
       const int b0 = static_cast<int>(fl);
-      const auto bin = [&](int b) { return static_cast<std::size_t>(periodic ? (b % nb + nb) % nb : std::clamp(b, 0, nb - 1)); };
       q[bin(b0)] += (1 - frac) * heat;
       q[bin(b0 + 1)] += frac * heat;
     });
