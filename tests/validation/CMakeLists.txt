@@ -62,6 +62,8 @@ sphase_add_validation(heated_cavity_non_boussinesq 1800 slow)
 # Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
 sphase_add_validation(square_droplet 300 validation)
 sphase_add_validation(square_droplet_ratio1000 600 validation)
+# The capillary-stress model on the same droplet, h = 2 dx (about 30 s on one thread; Δp +0.28 % measured).
+sphase_add_validation(square_droplet_capillary_stress 600 validation)
 # The 3-D Laplace check: the cube-to-sphere droplet at 20^3 (about 30 s on one thread), same 3 % target as at 30^3.
 sphase_add_validation_with(cube_to_sphere_20 cube_to_sphere 900 validation --set particles.resolution=20)
 # The same with the gauge projection (3 % at 20³: −1.03 % measured; about 80 s on one thread).
