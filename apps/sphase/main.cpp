@@ -90,6 +90,14 @@ void warn_empty_phases(const Solver& s, const SimulationConfig& c) {
                            "cover all of it\n", excerpt(c.phases[k].name).c_str());
 }
 
+/// Combinations that run but are known not to give the right answer.
+void warn_method_limits(const SimulationConfig& c) {
+  if (c.scheme == SchemeKind::ProjectionPps && c.has_surface_tension())
+    std::fprintf(stderr, "sphase: warning: scheme.name = \"isph_pps\" with surface tension: the non-incremental projection "
+                         "does not hold the Laplace pressure jump (square droplet 80x80: -33 %%, +13 %% with the density "
+                         "correction, no closer at 120x120; docs/validation.md); \"isph_gps\" holds it to 0.2 %%\n");
+}
+
 int run_case(const std::string& name, const std::vector<std::string>& sets, std::filesystem::path out, bool quiet,
              bool overwrite) {
   const auto file = io::resolve_case(name);
@@ -113,6 +121,7 @@ int run_case(const std::string& name, const std::vector<std::string>& sets, std:
       std::printf("sphase: %zu fluid particles, %zu wall particles, dt0 = %.4g, sound speed max = %.4g\n",
                   solver.fluid().size(), solver.walls().size(), solver.dt(), solver.max_sound_speed());
     warn_empty_phases(solver, lc.config);
+    warn_method_limits(lc.config);
     if (overwrite) io::clear_run_outputs(out);  // the previous run's files, now that this one can start
     Runner<D, K> runner(solver, opt);
     return runner.run();
@@ -269,6 +278,7 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
     const auto solver_ptr = build_solver<D, K>(c, nullptr);
     CaseSolver<D, K>& s = *solver_ptr;
     warn_empty_phases(s, c);
+    warn_method_limits(c);
     std::printf("sphase: case %s (%s) is valid\n", c.name.c_str(), file.string().c_str());
     std::vector<std::size_t> count(c.phases.size(), 0);
     for (std::size_t i = 0; i < s.fluid().size(); ++i) ++count[static_cast<std::size_t>(s.fluid().phase[i])];

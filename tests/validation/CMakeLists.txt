@@ -53,8 +53,8 @@ sphase_add_validation(vertical_slot 300 validation)
 # Steady rolls against Clever & Busse (1974): conduction, Ra = 1e4 and 5e4 at 60 x 30 (about
 # 2.5 min on one thread).
 sphase_add_validation(rayleigh_benard_nusselt 1800 validation)
-# The heated cavity at 60x60 misses its Nu max target (+3.1 %, docs/validation.md): run by hand,
-# as is the non-Boussinesq one (Nu max +3.4 %; about 40 s). The cavity at 120x120 meets every
+# The heated cavity at 60x60 misses its Nu max target (+3.6 %, docs/validation.md): run by hand,
+# as is the non-Boussinesq one (Nu max +3.6 %; about 40 s). The cavity at 120x120 meets every
 # target of the 60x60 one (about 7 min on 1 thread).
 sphase_add_validation(heated_cavity 1800 slow)
 sphase_add_validation_with(heated_cavity_120 heated_cavity 1800 validation --set particles.resolution=120)

@@ -44,6 +44,17 @@ string(FIND "${last_err}" "warning: phase 'oil' has no particle" pos)
 if(pos EQUAL -1)
   message(FATAL_ERROR "a phase without particles gave no warning:\n${last_err}")
 endif()
+# The pressure projection with surface tension runs, with a warning that it misses the Laplace jump.
+sphase_expect_success(check square_droplet --steps 0 --set scheme.name=isph_pps)
+string(FIND "${last_err}" "warning: scheme.name = \"isph_pps\" with surface tension" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "isph_pps with surface tension gave no warning:\n${last_err}")
+endif()
+sphase_expect_success(check square_droplet --steps 0 --set scheme.name=isph_gps)
+string(FIND "${last_err}" "warning:" pos)
+if(NOT pos EQUAL -1)
+  message(FATAL_ERROR "isph_gps with surface tension gave a warning:\n${last_err}")
+endif()
 
 # Long inputs are quoted by an excerpt; a multi-line expression stays on one line.
 string(REPEAT "k" 100000 long_key)
