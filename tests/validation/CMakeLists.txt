@@ -54,10 +54,12 @@ sphase_add_validation(vertical_slot 300 validation)
 # 2.5 min on one thread).
 sphase_add_validation(rayleigh_benard_nusselt 1800 validation)
 # The heated cavity at 60x60 misses its Nu max target (+3.6 %, docs/validation.md): run by hand,
-# as is the non-Boussinesq one (Nu max +3.6 %; about 40 s). The cavity at 120x120 meets every
-# target of the 60x60 one (about 7 min on 1 thread).
+# as is the non-Boussinesq one (Nu max +3.9 %; about 140 s each). The cavity at 120x120 meets every
+# target of the 60x60 one (about 8 min on 2 threads), with windows of 0.05 L^2/a instead of the
+# case's 0.2: steady at t* = 0.255 rather than 0.805, and its Nu max (+0.9 %) is far from the target.
 sphase_add_validation(heated_cavity 1800 slow)
-sphase_add_validation_with(heated_cavity_120 heated_cavity 1800 validation --set particles.resolution=120)
+sphase_add_validation_with(heated_cavity_120 heated_cavity 1800 validation --set particles.resolution=120
+                           --set time.steady_window=0.05)
 sphase_add_validation(heated_cavity_non_boussinesq 1800 slow)
 # Surface tension (CSF): the Laplace law of the square-to-circle droplet at 80 x 80 (about 20 s and 90 s).
 sphase_add_validation(square_droplet 300 validation)
