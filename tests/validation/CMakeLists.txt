@@ -53,7 +53,7 @@ sphase_add_validation(vertical_slot 300 validation)
 # Steady rolls against Clever & Busse (1974): conduction, Ra = 1e4 and 5e4 at 60 x 30 (about
 # 2.5 min on one thread).
 sphase_add_validation(rayleigh_benard_nusselt 1800 validation)
-# The heated cavity at 60x60 misses its Nu max target (+3.6 %, docs/validation.md): run by hand,
+# The heated cavity at 60x60 misses its Nu max target (+3.3 %, docs/validation.md): run by hand,
 # as is the non-Boussinesq one (Nu max +3.9 %; about 140 s each). The cavity at 120x120 meets every
 # target of the 60x60 one (about 8 min on 2 threads), with windows of 0.05 L^2/a instead of the
 # case's 0.2: steady at t* = 0.255 rather than 0.805, and its Nu max (+0.9 %) is far from the target.
