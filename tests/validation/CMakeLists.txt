@@ -75,6 +75,10 @@ sphase_add_validation_with(cube_to_sphere_20_isph_gps cube_to_sphere 900 validat
 # 1/40 the centroid and the max rise velocity miss their 2 %, at 1/80 and 1/160 the time of the
 # least circularity its 5 % (docs/validation.md): run by hand (validation/hysing_case1.sh).
 sphase_add_validation(hysing_case1 600 slow)
+# The same at 1/160 with h = 3 dx (h/dx grown as dx^(-1/2) from 1/40): every target met
+# (docs/validation.md; 1,327 s on 2 threads, so about 40 min on the one thread CTest gives it).
+sphase_add_validation_with(hysing_case1_160_h3dx hysing_case1 3600 slow --set particles.resolution=160
+                           --set particles.smoothing_length_ratio=3.0)
 # The paper's air bubble in water at half its resolution, 60 x 100 (about 70 s on one thread).
 sphase_add_validation_with(rising_bubble_paper_60 rising_bubble_paper 900 validation --set particles.resolution=60)
 
