@@ -54,8 +54,8 @@ sphase_add_validation(vertical_slot 300 validation)
 # 2.5 min on one thread).
 sphase_add_validation(rayleigh_benard_nusselt 1800 validation)
 # The heated cavity at 60x60 misses its Nu max target (+3.3 %, docs/validation.md): run by hand,
-# as is the non-Boussinesq one (Nu max +3.9 %; about 140 s each). The cavity at 120x120 meets every
-# target of the 60x60 one (about 8 min on 2 threads), with windows of 0.05 L^2/a instead of the
+# as is the non-Boussinesq one (Nu max +3.9 %; about 140 s each on 2 threads). The cavity at 120x120
+# meets every target of the 60x60 one (7 min 43 s on the one thread CTest gives it), with windows of 0.05 L^2/a instead of the
 # case's 0.2: steady at t* = 0.255 rather than 0.805, and its Nu max (+0.9 %) is far from the target.
 sphase_add_validation(heated_cavity 1800 slow)
 sphase_add_validation_with(heated_cavity_120 heated_cavity 1800 validation --set particles.resolution=120
@@ -76,7 +76,7 @@ sphase_add_validation_with(cube_to_sphere_20_isph_gps cube_to_sphere 900 validat
 # least circularity its 5 % (docs/validation.md): run by hand (validation/hysing_case1.sh).
 sphase_add_validation(hysing_case1 600 slow)
 # The same at 1/160 with h = 3 dx (h/dx grown as dx^(-1/2) from 1/40): every target met
-# (docs/validation.md; 1,327 s on 2 threads, so about 40 min on the one thread CTest gives it).
+# (docs/validation.md; 1,327 s on 2 threads; CTest gives it one thread, not timed, hence the long timeout).
 sphase_add_validation_with(hysing_case1_160_h3dx hysing_case1 3600 slow --set particles.resolution=160
                            --set particles.smoothing_length_ratio=3.0)
 # The paper's air bubble in water at half its resolution, 60 x 100 (about 70 s on one thread).
