@@ -310,6 +310,12 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
                                         : "none");
       std::printf("  heat transfer%s: buoyancy %s, T_ref = %.6g", c.heat.conduction_only ? " (conduction only)" : "", buoyancy,
                   c.heat.reference_temperature);
+      if (!c.heat.reference_temperature_gradient.empty()) {
+        std::printf(" + (");
+        for (std::size_t d = 0; d < c.heat.reference_temperature_gradient.size(); ++d)
+          std::printf("%s%.6g", d ? ", " : "", c.heat.reference_temperature_gradient[d]);
+        std::printf(")·x");
+      }
       if (c.heat.rayleigh > 0) std::printf(", Ra = %.6g, Pr = %.6g (non-dimensional)", c.heat.rayleigh, c.heat.prandtl);
       std::printf("\n");
       for (const auto& ph : c.phases)

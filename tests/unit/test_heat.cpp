@@ -227,6 +227,16 @@ TEST(HeatTransfer, BoussinesqBodyForce) {
   EXPECT_EQ(s.fluid().a[0][0], 0.0);
 }
 
+TEST(HeatTransfer, BoussinesqReferenceTemperatureVariesAlongGravity) {
+  // T_ref(x) = T_0 + G·x with G along g: the lone particle at (0.5, 0.5) with T = 3 feels
+  // −β (T − T_0 − G·x) g = −0.5 (3 − (1 + 0.8 × 0.5)) (−2) = +1.6.
+  auto [c, fl] = one_particle_without_weight(HeatConfig::Buoyancy::Boussinesq, 3.0);
+  c.heat.reference_temperature_gradient = {0.0, 0.8};
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  EXPECT_NEAR(s.fluid().a[0][1], -0.5 * (3.0 - (1.0 + 0.8 * 0.5)) * -2.0, 1e-12);
+  EXPECT_EQ(s.fluid().a[0][0], 0.0);
+}
+
 TEST(HeatTransfer, ReferenceDensityWithoutWeightHasTheSplitBodyForce) {
   // Non-Boussinesq without the weight: the hydrostatic pressure of rho0 is split off, and a
   // particle feels g (1 - rho0/rho) with its own density rho = m sigma (no neighbours here, so

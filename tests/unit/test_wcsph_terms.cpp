@@ -112,13 +112,49 @@ TEST(CaseSolver, TwoParticlesByHand) {
   EXPECT_NEAR(f.a[a][0], acc[0], 1e-9 * norm(acc));
   EXPECT_NEAR(f.a[a][1], acc[1], 1e-9 * norm(acc));
   EXPECT_NEAR(f.a[b][0], -acc[0], 1e-9 * norm(acc));
-  // Now give a a velocity and re-evaluate: the viscous term adds by hand.
+  // Now give a a velocity and re-evaluate: the viscous term adds by hand, with the fluid
+  // volumes times the lattice sum s0 = σ_lattice dx² (physics/viscosity/viscous_hu_adams2006.hpp).
+  const Vec<2> a_rest = f.a[a];
   f.v[a] = Vec<2>{{0.3, -0.1}};
   s.evaluate();
   const double eta2 = 1e-4 * h * h;
-  const Vec<2> visc = (1e-3 * 2 * V * V * r * dw2(r, h) / (r * r + eta2)) / m * f.v[a];
+  const double sV = sigma_lattice * dx * dx * V;
+  const Vec<2> visc = (1e-3 * 2 * sV * sV * r * dw2(r, h) / (r * r + eta2)) / m * f.v[a];
   EXPECT_NEAR(f.a[a][0], acc[0] + visc[0], 1e-9 * norm(acc));
   EXPECT_NEAR(f.a[a][1], acc[1] + visc[1], 1e-9 * norm(acc));
+  EXPECT_NEAR(f.a[a][0] - a_rest[0], visc[0], 1e-6 * norm(visc));
+  EXPECT_NEAR(f.a[a][1] - a_rest[1], visc[1], 1e-6 * norm(visc));
+}
+
+TEST(CaseSolver, ViscousTermGivesTheViscosityOnALattice) {
+  // A 15 × 15 lattice of water (h = 1.5 dx, no walls, no gravity) sheared by u_x = U (y − y_c)²:
+  // ν ∇²u_x = 2 ν U exactly, and the centre particle's neighbours all have full supports, so
+  // its pressure force cancels. The pairwise (Brookshaw) Laplacian of a quadratic has no
+  // truncation error, only the lattice sum's: with the fluid volumes normalised to dx² it gives
+  // s0 · Σ_lattice dx² r² (dW/dr)/r / 2 = 1.0051 × 0.9974 = 1.0025 of ν; without, 0.9974/1.0051
+  // = 0.9923 (the 1 % Poiseuille overshoot). Tolerance 0.5 %.
+  const double dx = 0.05;
+  SimulationConfig c = two_phase_open_box(dx);
+  cases::FluidLattice<2> fl;
+  const int m = 15, mid = 7;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      fl.x.push_back(Vec<2>{{0.15 + i * dx, 0.15 + j * dx}});
+      fl.phase.push_back(0);
+    }
+  CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+  auto& f = s.fluid();
+  const double yc = 0.15 + mid * dx, U = 3.0;
+  std::size_t centre = f.size();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.v[i] = Vec<2>{{U * (f.x[i][1] - yc) * (f.x[i][1] - yc), 0.0}};
+    if (f.id[i] == mid * m + mid) centre = i;
+  }
+  ASSERT_LT(centre, f.size());
+  s.evaluate();
+  const double nu = 1e-3 / 1000;
+  EXPECT_NEAR(f.a[centre][0] / (2 * nu * U), 1.0, 5e-3);
+  EXPECT_NEAR(f.a[centre][1], 0.0, 1e-3 * 2 * nu * U);
 }
 
 TEST(CaseSolver, ContinuityRateByHand) {
@@ -312,6 +348,8 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
   }
   // Accelerations.
   const double eta2 = 1e-4 * k.h * k.h;
+  // The viscous term takes the fluid volumes times the lattice kernel sum s0 (its header).
+  const double s0 = lattice_kernel_sum<D>(k, c.dx);
   double a_scale = 0;
   std::vector<Vec<D>> acc(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -325,7 +363,7 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
                    ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], p[j], rho[j], vol[j], grad)
                    : PressureHuAdams2006::pair_force(p[i], vol[i], p[j], vol[j], grad);
       const double mu = ViscousHuAdams2006::pair_viscosity(c.phases[f.phase[i]].viscosity, c.phases[f.phase[j]].viscosity);
-      force += ViscousHuAdams2006::pair_force(mu, vol[i], vol[j], rr * rr * k.derivative_over_r(rr), rr * rr, eta2,
+      force += ViscousHuAdams2006::pair_force(mu, s0 * vol[i], s0 * vol[j], rr * rr * k.derivative_over_r(rr), rr * rr, eta2,
                                               Vec<D>(f.v[i] - f.v[j]));
     }
     for (std::size_t b = 0; b < nw; ++b) {
@@ -338,7 +376,7 @@ void check_against_brute_force(DensityMethod density, PressureTerm pressure, int
                    ? PressureDensityWeightedAdami2012::pair_force(p[i], rho[i], vol[i], pb, eos[f.phase[i]].density(pb), w.vol[b], grad)
                    : PressureHuAdams2006::pair_force(p[i], vol[i], pb, w.vol[b], grad);
       if (w.no_slip[b])
-        force += ViscousHuAdams2006::pair_force(c.phases[f.phase[i]].viscosity, vol[i], w.vol[b], rr * rr * k.derivative_over_r(rr),
+        force += ViscousHuAdams2006::pair_force(c.phases[f.phase[i]].viscosity, s0 * vol[i], w.vol[b], rr * rr * k.derivative_over_r(rr),
                                                 rr * rr, eta2, Vec<D>(f.v[i] - ghost[b]));
     }
     acc[i] = force / f.mass[i] + g;

@@ -47,6 +47,8 @@ sphase_add_validation(smoke_3d 300 validation)
 sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 sphase_add_validation(heat_slab 300 validation)
 sphase_add_validation(heat_slab_inhomogeneous 300 validation)
+# Rayleigh-Benard onset (about 20 s): Ra_c -1.8 % with the case's T_ref = 1 - y
+# (docs/validation.md).
 sphase_add_validation(rayleigh_benard_onset 900 validation)
 # Vertical slot: the exact buoyant shear flow (about 10 s).
 sphase_add_validation(vertical_slot 300 validation)

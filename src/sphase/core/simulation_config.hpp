@@ -62,7 +62,8 @@ struct HeatConfig {
   enum class Buoyancy { None, Boussinesq, ReferenceDensity };
   bool enabled = false;
   Buoyancy buoyancy = Buoyancy::None;
-  Real reference_temperature = 0;      // T_ref of the buoyancy terms [K]
+  Real reference_temperature = 0;      // T_ref of the buoyancy terms [K] (at the origin with a gradient)
+  std::vector<Real> reference_temperature_gradient;  // ∇T_ref along g (Boussinesq only), empty: uniform [K/m]
   std::string initial_temperature = "0";  // a number or an expression of x, y, z [K]
   bool conduction_only = false;        // particles do not move: only the heat equation (solids)
   bool weight = true;                  // Boussinesq: keep the uniform weight g in the momentum equation

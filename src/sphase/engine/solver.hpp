@@ -210,7 +210,10 @@ class Solver {
       const HeatConfig& heat = cfg.heat;
       const bool boussinesq = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq;
       for (std::size_t i = 0; i < lattice.x.size(); ++i) {
-        const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - heat.reference_temperature;
+        Real t_ref = heat.reference_temperature;  // T_ref(x) = T_0 + G·x (physics/buoyancy/boussinesq.hpp)
+        for (std::size_t d = 0; d < heat.reference_temperature_gradient.size(); ++d)
+          t_ref += heat.reference_temperature_gradient[d] * lattice.x[i][static_cast<int>(d)];
+        const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - t_ref;
         // Non-Boussinesq without the weight: the body force g (1 − ρ0/ρ) with ρ = s ρ0.
         weight.push_back(boussinesq ? (heat.weight ? 1 : 0) - beta * dT : (heat.weight ? 1 : 1 - 1 / (1 - beta * dT)));
         scale.push_back(boussinesq ? 1 : 1 - beta * dT);

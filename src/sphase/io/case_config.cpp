@@ -364,9 +364,46 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
     c.gravity.assign(static_cast<std::size_t>(c.dim), 0.0);
     c.gravity[up] = -h.rayleigh * h.prandtl / (L * L * L);
   }
+  // A reference temperature that varies along g (physics/buoyancy/boussinesq.hpp): a
+  // conservative body force, so it leaves the flow of a closed domain unchanged.
+  if (heat->has("reference_temperature_gradient")) {
+    const std::size_t n = static_cast<std::size_t>(c.dim);
+    if (h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
+      heat->fail("reference_temperature_gradient", "applies to buoyancy = \"boussinesq\" only");
+    std::vector<double> grad = heat->reals("reference_temperature_gradient", n);
+    for (double x : grad)
+      if (!std::isfinite(x) || std::abs(x) > 1e100)
+        heat->fail("reference_temperature_gradient", "components must be finite numbers within 1e100 K/m");
+    double g2 = 0, G2 = 0, gG = 0;
+    for (std::size_t d = 0; d < n; ++d) {
+      const double g = c.gravity.size() == n ? c.gravity[d] : 0;
+      g2 += g * g; G2 += grad[d] * grad[d]; gG += g * grad[d];
+    }
+    if (G2 > 0 && g2 == 0)
+      heat->fail("reference_temperature_gradient", "the case has no gravity: a reference temperature that varies has nothing to act along");
+    if (G2 > 0 && std::abs(gG * gG - g2 * G2) > 1e-12 * g2 * G2)
+      heat->fail("reference_temperature_gradient", "must be parallel to the gravity (a component along it only): across it the "
+                                                   "buoyancy of T_ref would not be the gradient of a potential and would drive a flow");
+    for (std::size_t d = 0; d < n && G2 > 0; ++d) {
+      if (grad[d] == 0) continue;
+      for (int side = 0; side < 2; ++side) {
+        const BoundaryKind k = c.boundary[d][side];
+        if (k == BoundaryKind::Periodic)
+          heat->fail("reference_temperature_gradient", std::string("has a component along the periodic ") + "xyz"[d] +
+                                                           " axis, where T_ref would jump at the seam");
+      }
+    }
+    for (std::size_t d = 0; d < n; ++d)
+      if (c.boundary[d][0] == BoundaryKind::Open || c.boundary[d][1] == BoundaryKind::Open)
+        if (G2 > 0)
+          heat->fail("reference_temperature_gradient", "needs a closed domain (walls or periodic sides): at a free surface the "
+                                                       "hydrostatic pressure it removes is part of the flow");
+    if (G2 > 0) h.reference_temperature_gradient = grad;
+  }
   // The non-dimensional form starts in hydrostatic balance with its buoyancy when the
   // vertical axis has walls (docs/heat-transfer.md); body_force.initial_pressure decides otherwise.
-  if (nondim) c.hydrostatic_start = c.boundary[static_cast<std::size_t>(c.dim - 1)][0] != BoundaryKind::Periodic;
+  if (nondim && !(body_force && body_force->has("initial_pressure")))
+    c.hydrostatic_start = c.boundary[static_cast<std::size_t>(c.dim - 1)][0] != BoundaryKind::Periodic;
 
   bool any_k = false;
   for (const auto& p : c.phases) any_k = any_k || p.conductivity > 0;

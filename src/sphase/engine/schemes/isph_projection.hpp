@@ -354,7 +354,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       }
       const std::size_t bw = s.wall_nbrs.begin(i);
       Real body_factor = 1;
-      if (heat) body_factor = BoussinesqBuoyancy::factor(this->weight_, this->beta_boussinesq_[f.phase[i]], f.T[i], this->t_ref_);
+      if (heat) body_factor = BoussinesqBuoyancy::factor(this->weight_, this->beta_boussinesq_[f.phase[i]], f.T[i], this->t_ref_.at(f.x[i]));
       const std::size_t slot = slot_of(f, i);
       for (std::size_t k = bw; k < bw + kept.wall_n[i]; ++k) {
         const std::uint32_t wk = kept.wall_j[k];

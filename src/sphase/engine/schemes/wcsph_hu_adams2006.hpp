@@ -177,6 +177,7 @@ class WcsphHuAdams2006 {
     for (int d = 0; d < D; ++d) gravity_.g[d] = cfg.gravity.empty() ? 0 : cfg.gravity[d];
     gravity_.ramp_time = cfg.gravity_ramp_time;
     w_self_ = kernel.value(0);
+    viscous_volume_scale_ = lattice_kernel_sum<D>(kernel, cfg.dx);  // physics/viscosity/viscous_hu_adams2006.hpp
     full_stress_ = cfg.viscous_term == ViscousTerm::FullStress;
     if (cfg.has_surface_tension()) {
       const SurfaceTensionConfig& st = cfg.surface_tension.front();
@@ -201,7 +202,9 @@ class WcsphHuAdams2006 {
       weight_ = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq && !heat.weight ? 0 : 1;
       volume_scale2_ = ConductionClearyMonaghan1999::volume_scale2<D>(kernel, cfg.dx);
       reference_density_ = heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity;
-      t_ref_ = heat.reference_temperature;
+      t_ref_.t0 = heat.reference_temperature;
+      for (int d = 0; d < D && !heat.reference_temperature_gradient.empty(); ++d)
+        t_ref_.grad[d] = heat.reference_temperature_gradient[static_cast<std::size_t>(d)];
       const std::vector<std::string> vars = D == 2 ? std::vector<std::string>{"x", "y", "t"}
                                                    : std::vector<std::string>{"x", "y", "z", "t"};
       for (int d = 0; d < 3; ++d)
@@ -679,7 +682,7 @@ class WcsphHuAdams2006 {
     }();
     const std::tuple<Normal> normal_terms{Normal{}};
     const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
-    const std::tuple<JumpGradient> jump_terms{JumpGradient{mu_pair_.data(), mu_.size()}};
+    const std::tuple<JumpGradient> jump_terms{JumpGradient{mu_pair_.data(), mu_.size(), viscous_volume_scale_}};
     const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
     const auto wall_term = [&] {
       if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
@@ -690,7 +693,8 @@ class WcsphHuAdams2006 {
     WallSet<D>& w = s.walls;
     Real* pw_phase = wall_phase_pressure_.data();
     const TaitEos* eos = eos_.data();
-    const Real weight = weight_, t_ref = t_ref_;
+    const Real weight = weight_;
+    const ReferenceTemperature<D> t_ref = t_ref_;
     const Real* beta_b = beta_boussinesq_.data();
     const Real* rho_bal = rho_balanced_.data();
     const bool split = reference_density_ && !s.cfg.heat.weight;
@@ -749,7 +753,7 @@ class WcsphHuAdams2006 {
           // 1, or 1 − ρ0/ρ where the weight of ρ0 is split off with its hydrostatic pressure.
           const std::int32_t ph = f.phase[i];
           const Real buoyancy = split ? ThermalReferenceDensitySzewc2011::body_factor(rho_bal[ph], f.rho[i])
-                                      : BoussinesqBuoyancy::factor(weight, beta_b[ph], f.T[i], t_ref);
+                                      : BoussinesqBuoyancy::factor(weight, beta_b[ph], f.T[i], t_ref.at(f.x[i]));
           f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * body - damping * f.v[i];
           if (full_stress) f.a[i] += f.viscous_jump[i] / f.rho[i];
           f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i];
@@ -782,7 +786,7 @@ class WcsphHuAdams2006 {
   SPHASE_INLINE Real pressure_of(const FluidSet<D>& f, const TaitEos* eos, std::size_t i) const {
     const std::int32_t ph = f.phase[i];
     if (reference_density_)
-      return ThermalReferenceDensitySzewc2011::pressure(eos[ph], f.rho[i], beta_reference_[ph], f.T[i], t_ref_);
+      return ThermalReferenceDensitySzewc2011::pressure(eos[ph], f.rho[i], beta_reference_[ph], f.T[i], t_ref_.t0);
     return eos[ph].pressure(f.rho[i]);
   }
 
@@ -796,7 +800,7 @@ class WcsphHuAdams2006 {
       if constexpr (std::is_same_v<T, PressureWeighted>) pressure.eos = eos_.data();
       return pressure;
     } else if constexpr (std::is_same_v<T, Viscous>) {
-      return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_};
+      return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_, viscous_volume_scale_};
     } else if constexpr (std::is_same_v<T, Sharpness>) {
       return Sharpness{cfg.interface_sharpness};
     } else if constexpr (std::is_same_v<T, NoPenetration>) {
@@ -888,8 +892,10 @@ class WcsphHuAdams2006 {
   std::vector<Real> k_, k_pair_, inv_c_, heat_capacity_;  // conductivity, harmonic mean per phase pair, 1/c, c
   std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
   std::vector<Real> rho_balanced_;  // per phase: ρ0 where its weight is split off (non-Boussinesq, no weight), else 0
-  Real weight_ = 1, t_ref_ = 0;
+  Real weight_ = 1;
+  ReferenceTemperature<D> t_ref_{};  // T_ref(x) of the buoyancy terms
   Real volume_scale2_ = 1;  // s0² of the conduction term (lattice_kernel_sum squared)
+  Real viscous_volume_scale_ = 1;  // s0 of the viscous term (lattice_kernel_sum)
   bool reference_density_ = false;
   Real diffusion_time_ = std::numeric_limits<Real>::infinity();  // min over phases of ρ c / k [s/m²]
   std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)

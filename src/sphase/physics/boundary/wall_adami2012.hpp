@@ -9,6 +9,7 @@
 
 #include "sphase/core/pair_term.hpp"
 #include "sphase/core/simulation_config.hpp"
+#include "sphase/physics/buoyancy/boussinesq.hpp"
 #include "sphase/physics/heat/conduction_cleary_monaghan1999.hpp"
 
 namespace sphase {
@@ -86,13 +87,14 @@ struct WallAdami2012 {
   };
   struct ThermalTerm {
     using Accumulator = ThermalAccumulator;
-    using reads = FieldList<fluid_field::p, fluid_field::rho, fluid_field::v, fluid_field::phase, fluid_field::T, fluid_field::vol>;
+    using reads = FieldList<fluid_field::x, fluid_field::p, fluid_field::rho, fluid_field::v, fluid_field::phase, fluid_field::T,
+                            fluid_field::vol>;
     static constexpr std::size_t max_slots = Term::max_slots;
     bool per_phase;
     const Real* beta;  // per phase, 0 without the Boussinesq term [1/K]
     Real weight;       // 1, or 0 where the uniform weight is left out [-]
     const Real* rho_balanced;  // per phase, the density whose weight is split off (else 0) [kg/m³]
-    Real t_ref;        // [K]
+    ReferenceTemperature<D> t_ref;  // T_ref(x) [K]
     const Real* k;     // conductivity per phase [W/(m K)]
     Real eta2;         // (0.01 h)² [m²]
     const Real* wall_k;  // per wall particle, the conductivity it exchanges with (wall_field::conductivity) [W/(m K)]
@@ -101,7 +103,7 @@ struct WallAdami2012 {
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
       const Real T = f.template get<fluid_field::T>(i);
-      const Real phi = weight - beta[ph] * (T - t_ref);
+      const Real phi = weight - beta[ph] * (T - t_ref.at(f.template get<fluid_field::x>(i)));
       const Real rho = f.template get<fluid_field::rho>(i);
       return {f.template get<fluid_field::p>(i), rho * phi - rho_balanced[ph], f.template get<fluid_field::v>(i),
               1 + static_cast<std::size_t>(ph), T, k[ph], f.template get<fluid_field::vol>(i)};

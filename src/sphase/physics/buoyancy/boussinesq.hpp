@@ -8,10 +8,26 @@
 //                                                        the deviation from it),
 // so warmer fluid (T > T_ref, β > 0) rises. In the non-dimensional form (eq. 38) the buoyancy is
 // Ra Pr T* along the vertical: g β ΔT = Ra Pr with a = L = ΔT = 1.
-// Units: g [m/s²], β [1/K], T [K] → a [m/s²].
+// The reference temperature may vary linearly along g, T_ref(x) = T_0 + G·x with G ∥ g
+// (`heat.reference_temperature_gradient`): the difference from a uniform T_0 is the body force
+// β (G·x) g, with g = g ê and G = G ê the gradient of ½ β G g (ê·x)², i.e. conservative, so in a
+// closed domain it changes only the hydrostatic part of the pressure, not the flow. What
+// it changes numerically is the pressure the particles carry: with T_ref the conduction profile
+// of a layer heated from below the base state has no hydrostatic pressure at all, where with a
+// uniform T_ref its pressure (Ra Pr/8 across a Rayleigh-Benard layer) acts on the particle
+// arrangement like a background pressure (docs/heat-transfer.md).
+// Units: g [m/s²], β [1/K], T [K] → a [m/s²]; G [K/m].
 #include "sphase/core/types.hpp"
 
 namespace sphase {
+
+/// T_ref(x) = T_0 + G·x [K].
+template <int D>
+struct ReferenceTemperature {
+  Real t0 = 0;      // [K]
+  Vec<D> grad{};    // [K/m]
+  SPHASE_INLINE Real at(const Vec<D>& x) const { return t0 + dot(grad, x); }
+};
 
 struct BoussinesqBuoyancy {
   /// Factor on g of a particle at temperature T: (1 − β (T − T_ref)), or −β (T − T_ref) without

@@ -23,6 +23,9 @@
 // forces of the size of the pairwise term's (tests/unit/test_viscosity_jump.cpp).
 // a_a = f_a / ρ_a. Not pairwise antisymmetric: momentum is conserved only to the accuracy of the
 // gradients (the force integrates to Σ_a V_a f_a, which vanishes in the continuum limit).
+// The volumes are those of the pairwise term, the number-density volumes times the lattice
+// kernel sum s0 (viscous_hu_adams2006.hpp), so that ∇μ stays the gradient the pairwise term
+// implies and the rigid rotation stays force-free.
 // Units: μ [Pa s], u [m/s], V [m^D], ∇W [1/m^(D+1)] → ∇u [1/s], ∇μ [Pa s/m], f [N/m³].
 #include <cstdint>
 #include <string_view>
@@ -51,12 +54,13 @@ struct ViscosityJumpStress {
     using sums = SumList<sum::velocity_gradient, sum::viscosity_gradient>;
     const Real* pair_mu;  // harmonic mean per phase pair [phase_a * phases + phase_b] [Pa s]
     std::size_t phases;
+    Real volume_scale = 1;  // s0: the volumes as the pairwise term normalises them [-]
 
     struct Particle { Vec<D> v; Real vol, mu; const Real* mu_row; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
       const Real* row = pair_mu + static_cast<std::size_t>(ph) * phases;
-      return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i), row[ph], row, ph};
+      return {f.template get<fluid_field::v>(i), volume_scale * f.template get<fluid_field::vol>(i), row[ph], row, ph};
     }
     // ∇_b W_ba = −∇_a W_ab: b gets (u_a − u_b) ⊗ (−∇_a W_ab) V_a = (u_b − u_a) ⊗ ∇_a W_ab V_a, and
     // 2 (μ_ab − μ_b) (−∇_a W_ab) V_a.

@@ -2,6 +2,14 @@
 // Multiphase viscous force of Hu & Adams (2006), paper eq. (16) read with V = 1/σ:
 //   a_a = (1/m_a) Σ_b [2 μ_a μ_b/(μ_a + μ_b)] (V_a² + V_b²) (r_ab·∇_a W_ab)/(r_ab² + η²) u_ab,
 // η = 0.01 h. r_ab·∇_a W_ab = r dW/dr < 0, so the force opposes the relative velocity.
+// Lattice normalisation, as for heat conduction (physics/heat/conduction_cleary_monaghan1999.hpp):
+// the particle mass is ρ0 dx^D while the number density of a uniform lattice is s0/dx^D with
+// s0 = Σ_lattice W dx^D (kernels/kernels.hpp: lattice_kernel_sum), so V = 1/σ = dx^D/s0 and the
+// pair's V_a² + V_b² is (1/s0)² too small: the operator's viscosity came out
+// (Σ_lattice dx^D r² (dW/dr)/r / D)/s0² = 0.9974/1.0051² = 0.987 μ at h = 1.5 dx in 2-D with the
+// Wendland C2 kernel (0.994 μ in 3-D), which showed as a 1 % overshoot of the Poiseuille profile.
+// The fluid volumes enter as s0 V (dx^D on the lattice), which makes it 0.9974 μ; the wall
+// particles already carry the lattice volume dx^D. The force stays antisymmetric.
 // Units: μ [Pa s], V [m^D], r [m], u [m/s], m [kg] → a [m/s²].
 #include "sphase/core/pair_term.hpp"
 
@@ -31,11 +39,12 @@ struct ViscousHuAdams2006 {
     const Real* mu;        // per phase [Pa s]
     std::size_t phases;
     Real eta2;             // (0.01 h)² [m²]
+    Real volume_scale = 1;  // s0, the lattice normalisation of the fluid volumes [-]
 
     struct Particle { Vec<D> v; Real vol; const Real* mu_row; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
       const std::int32_t ph = f.template get<fluid_field::phase>(i);
-      return {f.template get<fluid_field::v>(i), f.template get<fluid_field::vol>(i),
+      return {f.template get<fluid_field::v>(i), volume_scale * f.template get<fluid_field::vol>(i),
               pair_mu + static_cast<std::size_t>(ph) * phases, ph};
     }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
