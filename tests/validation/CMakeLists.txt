@@ -74,8 +74,9 @@ sphase_add_validation_with(cube_to_sphere_20 cube_to_sphere 900 validation --set
 sphase_add_validation_with(cube_to_sphere_20_isph_gps cube_to_sphere 900 validation --set particles.resolution=20
                            --set scheme.name=isph_gps)
 # Hysing et al. (2009) test case 1 at its coarsest spacing 1/40 (about 20 s on one thread): at
-# 1/40 the centroid and the max rise velocity miss their 2 %, at 1/80 and 1/160 the time of the
-# least circularity its 5 % (docs/validation.md): run by hand (validation/hysing_case1.sh).
+# 1/40 the centroid and the max rise velocity miss their 2 % and the time of the least
+# circularity its 5 %, at 1/80 and 1/160 that time (docs/validation.md): run by hand
+# (validation/hysing_case1.sh).
 sphase_add_validation(hysing_case1 600 slow)
 # The same at 1/160 with h = 3 dx (h/dx grown as dx^(-1/2) from 1/40): every target met
 # (docs/validation.md; 1,327 s on 2 threads; CTest gives it one thread, not timed, hence the long timeout).
