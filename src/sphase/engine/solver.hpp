@@ -21,6 +21,7 @@
 #include "sphase/engine/schemes/scheme_choice.hpp"
 #include "sphase/engine/solver_state.hpp"
 #include "sphase/kernels/kernels.hpp"
+#include "sphase/physics/buoyancy/boussinesq.hpp"
 
 namespace sphase {
 
@@ -209,11 +210,9 @@ class Solver {
     if (cfg.hydrostatic_start && Scheme::compressible(cfg) && cfg.heat.enabled && cfg.heat.buoyancy != HeatConfig::Buoyancy::None) {
       const HeatConfig& heat = cfg.heat;
       const bool boussinesq = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq;
+      const auto t_ref = ReferenceTemperature<D>::from(heat);  // T_0 + G·x (physics/buoyancy/boussinesq.hpp)
       for (std::size_t i = 0; i < lattice.x.size(); ++i) {
-        Real t_ref = heat.reference_temperature;  // T_ref(x) = T_0 + G·x (physics/buoyancy/boussinesq.hpp)
-        for (std::size_t d = 0; d < heat.reference_temperature_gradient.size(); ++d)
-          t_ref += heat.reference_temperature_gradient[d] * lattice.x[i][static_cast<int>(d)];
-        const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - t_ref;
+        const Real beta = cfg.phases[lattice.phase[i]].expansion, dT = lattice.temperature[i] - t_ref.at(lattice.x[i]);
         // Non-Boussinesq without the weight: the body force g (1 − ρ0/ρ) with ρ = s ρ0.
         weight.push_back(boussinesq ? (heat.weight ? 1 : 0) - beta * dT : (heat.weight ? 1 : 1 - 1 / (1 - beta * dT)));
         scale.push_back(boussinesq ? 1 : 1 - beta * dT);

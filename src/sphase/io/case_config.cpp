@@ -370,10 +370,7 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
     const std::size_t n = static_cast<std::size_t>(c.dim);
     if (h.buoyancy != HeatConfig::Buoyancy::Boussinesq)
       heat->fail("reference_temperature_gradient", "applies to buoyancy = \"boussinesq\" only");
-    std::vector<double> grad = heat->reals("reference_temperature_gradient", n);
-    for (double x : grad)
-      if (!std::isfinite(x) || std::abs(x) > 1e100)
-        heat->fail("reference_temperature_gradient", "components must be finite numbers within 1e100 K/m");
+    std::vector<double> grad = heat->reals("reference_temperature_gradient", n, {}, Range::between(-1e100, 1e100));
     double g2 = 0, G2 = 0, gG = 0;
     for (std::size_t d = 0; d < n; ++d) {
       const double g = c.gravity.size() == n ? c.gravity[d] : 0;
@@ -385,19 +382,13 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
       heat->fail("reference_temperature_gradient", "must be parallel to the gravity (a component along it only): across it the "
                                                    "buoyancy of T_ref would not be the gradient of a potential and would drive a flow");
     for (std::size_t d = 0; d < n && G2 > 0; ++d) {
-      if (grad[d] == 0) continue;
-      for (int side = 0; side < 2; ++side) {
-        const BoundaryKind k = c.boundary[d][side];
-        if (k == BoundaryKind::Periodic)
-          heat->fail("reference_temperature_gradient", std::string("has a component along the periodic ") + "xyz"[d] +
-                                                           " axis, where T_ref would jump at the seam");
-      }
-    }
-    for (std::size_t d = 0; d < n; ++d)
+      if (grad[d] != 0 && c.boundary[d][0] == BoundaryKind::Periodic)
+        heat->fail("reference_temperature_gradient", std::string("has a component along the periodic ") + "xyz"[d] +
+                                                         " axis, where T_ref would jump at the seam");
       if (c.boundary[d][0] == BoundaryKind::Open || c.boundary[d][1] == BoundaryKind::Open)
-        if (G2 > 0)
-          heat->fail("reference_temperature_gradient", "needs a closed domain (walls or periodic sides): at a free surface the "
-                                                       "hydrostatic pressure it removes is part of the flow");
+        heat->fail("reference_temperature_gradient", "needs a closed domain (walls or periodic sides): at a free surface the "
+                                                     "hydrostatic pressure it removes is part of the flow");
+    }
     if (G2 > 0) h.reference_temperature_gradient = grad;
   }
   // The non-dimensional form starts in hydrostatic balance with its buoyancy when the

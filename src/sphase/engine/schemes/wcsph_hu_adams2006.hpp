@@ -202,9 +202,7 @@ class WcsphHuAdams2006 {
       weight_ = heat.buoyancy == HeatConfig::Buoyancy::Boussinesq && !heat.weight ? 0 : 1;
       volume_scale2_ = ConductionClearyMonaghan1999::volume_scale2<D>(kernel, cfg.dx);
       reference_density_ = heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity;
-      t_ref_.t0 = heat.reference_temperature;
-      for (int d = 0; d < D && !heat.reference_temperature_gradient.empty(); ++d)
-        t_ref_.grad[d] = heat.reference_temperature_gradient[static_cast<std::size_t>(d)];
+      t_ref_ = ReferenceTemperature<D>::from(heat);
       const std::vector<std::string> vars = D == 2 ? std::vector<std::string>{"x", "y", "t"}
                                                    : std::vector<std::string>{"x", "y", "z", "t"};
       for (int d = 0; d < 3; ++d)

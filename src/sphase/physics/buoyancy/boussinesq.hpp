@@ -17,6 +17,7 @@
 // uniform T_ref its pressure (Ra Pr/8 across a Rayleigh-Benard layer) acts on the particle
 // arrangement like a background pressure (docs/heat-transfer.md).
 // Units: g [m/s²], β [1/K], T [K] → a [m/s²]; G [K/m].
+#include "sphase/core/simulation_config.hpp"
 #include "sphase/core/types.hpp"
 
 namespace sphase {
@@ -27,6 +28,14 @@ struct ReferenceTemperature {
   Real t0 = 0;      // [K]
   Vec<D> grad{};    // [K/m]
   SPHASE_INLINE Real at(const Vec<D>& x) const { return t0 + dot(grad, x); }
+  /// The case's heat.reference_temperature and heat.reference_temperature_gradient.
+  static ReferenceTemperature from(const HeatConfig& heat) {
+    ReferenceTemperature r;
+    r.t0 = heat.reference_temperature;
+    for (int d = 0; d < D && static_cast<std::size_t>(d) < heat.reference_temperature_gradient.size(); ++d)
+      r.grad[d] = heat.reference_temperature_gradient[static_cast<std::size_t>(d)];
+    return r;
+  }
 };
 
 struct BoussinesqBuoyancy {
