@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The square droplet at 80 x 80 and the cube-to-sphere droplet at 20^3 (the CTest size; 30^3 with
+# RES_3D=30, to t = 2) under WCSPH and the four projection variants (PPS, PPS + density
+# correction, GPS, GPS + correction), one after the other on one thread each: the validation
+# lines, then the pressure through the centre and the drop volume against time of all five into
+# docs/validation/. About 30 min for the droplets at 80 x 80 and 15 min for the cubes at 20^3
+# (one thread; 30^3 takes about 20 min per run).
+source "$(dirname "$0")/_preamble.sh" "$@"
+RES_3D=${RES_3D:-20}
+declare -A SET=(
+  [wcsph]=""
+  [isph_pps]="--set scheme.name=\"isph_pps\""
+  [isph_pps_dc]="--set scheme.name=\"isph_pps\" --set scheme.density_correction=true"
+  [isph_gps]="--set scheme.name=\"isph_gps\""
+  [isph_gps_dc]="--set scheme.name=\"isph_gps\" --set scheme.density_correction=true"
+)
+order="wcsph isph_pps isph_pps_dc isph_gps isph_gps_dc"
+label() { case $1 in wcsph) echo WCSPH;; isph_pps) echo PPS;; isph_pps_dc) echo "PPS + correction";;
+  isph_gps) echo GPS;; isph_gps_dc) echo "GPS + correction";; esac; }
+args2=() args3=()
+for v in $order; do
+  eval "$S validate square_droplet --threads 1 --overwrite --output \"$out/projection_droplet/$v\" ${SET[$v]}" || status=$?
+  args2+=("$(label $v)=$out/projection_droplet/$v")
+done
+extra3=()
+[ "$RES_3D" = 20 ] || extra3=(--set time.end=2)
+for v in $order; do
+  eval "$S validate cube_to_sphere --threads 1 --overwrite --output \"$out/projection_cube/$v\" --set particles.resolution=$RES_3D ${extra3[*]:-} ${SET[$v]}" || status=$?
+  args3+=("$(label $v)=$out/projection_cube/$v")
+done
+$PY validation/plots/projection_droplets.py 2 docs/validation/projection_square_droplet_80 "${args2[@]}" || status=$?
+$PY validation/plots/projection_droplets.py 3 "docs/validation/projection_cube_to_sphere_$RES_3D" "${args3[@]}" || status=$?
+exit $status
