@@ -95,7 +95,7 @@ void warn_method_limits(const SimulationConfig& c) {
   if (c.scheme == SchemeKind::ProjectionPps && c.has_surface_tension())
     std::fprintf(stderr, "sphase: warning: scheme.name = \"isph_pps\" with surface tension: the non-incremental projection "
                          "does not hold the Laplace pressure jump (square droplet 80x80: -33 %%, +13 %% with the density "
-                         "correction, no closer at 120x120; docs/validation.md); \"isph_gps\" holds it to 0.2 %%\n");
+                         "correction, no closer at 120x120; docs/validation.md); \"isph_gps\" holds it to 0.3 %%\n");
 }
 
 int run_case(const std::string& name, const std::vector<std::string>& sets, std::filesystem::path out, bool quiet,
