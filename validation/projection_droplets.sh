@@ -3,8 +3,8 @@
 # RES_3D=30, to t = 2) under WCSPH and the four projection variants (PPS, PPS + density
 # correction, GPS, GPS + correction), one after the other on one thread each: the validation
 # lines, then the pressure through the centre and the drop volume against time of all five into
-# docs/validation/. About 30 min for the droplets at 80 x 80 and 15 min for the cubes at 20^3
-# (one thread; 30^3 takes about 20 min per run).
+# docs/validation/. About 28 min for the droplets at 80 x 80 and 9 min for the cubes at 20^3
+# (one thread; at 30^3 a run takes 5 min with WCSPH to 48 min with GPS + correction).
 source "$(dirname "$0")/_preamble.sh" "$@"
 RES_3D=${RES_3D:-20}
 declare -A SET=(

@@ -93,3 +93,26 @@ def save(fig, d, name):
     fig.savefig(out, dpi=DPI, bbox_inches="tight")
     print(out)
     return out
+
+
+def drop_jump(vtp, R, h, dim=3):
+    """The last output of a droplet run: positions (first `dim` coordinates), pressure and phase
+    of the particles in `vtp`, the drop's (phase 0) centroid c, and the jump measured from the
+    particles: mean p inside r < R − 2h minus mean p outside r > R + 2h (phase 1)."""
+    try:
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        fail("needs python3-vtk9")
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(str(vtp))
+    r.Update()
+    pd = r.GetOutput()
+    x = vtk_to_numpy(pd.GetPoints().GetData())[:, :dim]
+    p = vtk_to_numpy(pd.GetPointData().GetArray("pressure"))
+    ph = vtk_to_numpy(pd.GetPointData().GetArray("phase"))
+    c = x[ph == 0].mean(0)
+    rr = np.linalg.norm(x - c, axis=1)
+    p_in = p[(ph == 0) & (rr < R - 2 * h)].mean()
+    p_out = p[(ph == 1) & (rr > R + 2 * h)].mean()
+    return x, p, c, p_in, p_out

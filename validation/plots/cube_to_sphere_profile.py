@@ -10,7 +10,7 @@ import re
 import sys
 from pathlib import Path
 
-from _common import DPI, fail, np, plt
+from _common import DPI, drop_jump, fail, np, plt
 
 if len(sys.argv) not in (3, 6):
     fail("usage: cube_to_sphere_profile.py DIR OUT_PREFIX [SIGMA A H_OVER_DX]")
@@ -19,11 +19,6 @@ out = sys.argv[2]
 sigma, a, h_over_dx = (float(v) for v in sys.argv[3:6]) if len(sys.argv) == 6 else (1.0, 0.6, 2.0)
 R = a * (3 / (4 * np.pi)) ** (1 / 3)
 dp_ref = 2 * sigma / R
-try:
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-except ImportError:
-    fail("needs python3-vtk9")
 s = np.genfromtxt(d / "diagnostics.csv", delimiter=",", names=True)
 files = sorted(glob.glob(str(d / "fluid_*.vtp")))
 if not files:
@@ -31,17 +26,7 @@ if not files:
 m = re.search(r"^\s*resolution\s*=\s*([0-9]+)", (d / "parameters.toml").read_text(), re.M)
 n = int(m.group(1)) if m else fail("no particles.resolution in parameters.toml")
 dx, h = 1.0 / n, h_over_dx / n
-r = vtk.vtkXMLPolyDataReader()
-r.SetFileName(files[-1])
-r.Update()
-pd = r.GetOutput()
-x = vtk_to_numpy(pd.GetPoints().GetData())
-p = vtk_to_numpy(pd.GetPointData().GetArray("pressure"))
-ph = vtk_to_numpy(pd.GetPointData().GetArray("phase"))
-c = x[ph == 0].mean(0)
-rr = np.linalg.norm(x - c, axis=1)
-p_in = p[(ph == 0) & (rr < R - 2 * h)].mean()
-p_out = p[(ph == 1) & (rr > R + 2 * h)].mean()
+x, p, c, p_in, p_out = drop_jump(files[-1], R, h)
 t_last = s["time"][-1]
 print(f"{files[-1]} (t = {t_last:.4g}): inside {p_in:.5g}, outside {p_out:.5g}, jump {p_in - p_out:.5g} "
       f"against 2 sigma/R = {dp_ref:.5g} ({100 * ((p_in - p_out) / dp_ref - 1):+.2f} %)")

@@ -18,7 +18,7 @@ import re
 import sys
 from pathlib import Path
 
-from _common import DPI, fail, np, plt
+from _common import DPI, drop_jump, fail, np, plt
 
 if len(sys.argv) < 4 or sys.argv[1] not in ("2", "3"):
     fail("usage: projection_droplets.py DIM OUT_PREFIX LABEL=DIR [LABEL=DIR ...]")
@@ -30,11 +30,6 @@ for arg in sys.argv[3:]:
         fail(f"'{arg}' is not LABEL=DIR")
     label, d = arg.split("=", 1)
     runs.append((label, Path(d)))
-try:
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-except ImportError:
-    fail("needs python3-vtk9")
 sigma = 1.0
 a = 0.3 if dim == 2 else 0.6
 R = a / np.sqrt(np.pi) if dim == 2 else a * (3 / (4 * np.pi)) ** (1 / 3)
@@ -57,17 +52,7 @@ for k, (label, d) in enumerate(runs):
     files = sorted(glob.glob(str(d / "fluid_*.vtp")))
     if not files:
         fail(f"no fluid_*.vtp in {d}")
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(files[-1])
-    r.Update()
-    pd = r.GetOutput()
-    x = vtk_to_numpy(pd.GetPoints().GetData())[:, :dim]
-    p = vtk_to_numpy(pd.GetPointData().GetArray("pressure"))
-    ph = vtk_to_numpy(pd.GetPointData().GetArray("phase"))
-    c = x[ph == 0].mean(0)
-    rr = np.linalg.norm(x - c, axis=1)
-    p_in = p[(ph == 0) & (rr < R - 2 * h)].mean()
-    p_out = p[(ph == 1) & (rr > R + 2 * h)].mean()
+    x, p, c, p_in, p_out = drop_jump(files[-1], R, h, dim)
     s = np.genfromtxt(d / "diagnostics.csv", delimiter=",", names=True)
     vol = s["volume_drop"] / s["volume_drop"][0] - 1
     print(f"{label}: {files[-1]} (t = {s['time'][-1]:.4g}): jump {p_in - p_out:.5g} against {dp_ref:.5g} "
