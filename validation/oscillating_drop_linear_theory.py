@@ -188,6 +188,8 @@ def main():
     p.add_argument("--mu-o", type=float, default=0.005)
     p.add_argument("--n", type=int, default=2)
     p.add_argument("--checks", action="store_true", help="also run the limit checks")
+    p.add_argument("--reference", help="write the parameters, omega and beta to this file ('# key = value' lines), "
+                                       "the reference `sphase validate oscillating_drop` reads")
     a = p.parse_args()
     if a.mu_i <= 0 or (a.mu_o <= 0 and a.rho_o > 0):
         p.error("the viscosities must be positive (rho_o = mu_o = 0: drop in vacuum)")
@@ -218,6 +220,14 @@ def main():
         print(f"same drop in vacuum (outer fluid removed): omega = {wv:.5f} (omega_0 = {w0v:.5f}), "
               f"beta = {bv:.5f}, 2 n (n - 1) nu_i/R^2 = "
               f"{irrotational_beta(a.R, a.rho_i, 0.0, a.mu_i, 0.0, a.n):.5f}")
+    if a.reference:
+        with open(a.reference, "w") as f:
+            f.write("# 2-D drop oscillation, exact viscous normal mode (unbounded outer fluid)\n")
+            f.write("# written by validation/oscillating_drop_linear_theory.py --reference\n")
+            for name, v in (("R", a.R), ("sigma", a.sigma), ("rho_i", a.rho_i), ("rho_o", a.rho_o), ("mu_i", a.mu_i),
+                            ("mu_o", a.mu_o), ("n", a.n), ("omega", omega), ("beta", beta), ("omega_inviscid", w0)):
+                f.write(f"# {name} = {v:.12g}\n")
+        print(f"wrote {a.reference}")
     if a.checks:
         checks()
 

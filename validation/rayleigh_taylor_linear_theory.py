@@ -46,9 +46,13 @@ that late range; amplitude() gives eta(t)/eta0 for this release, from the Chebys
 system of (c) with the constraint rows eliminated and the exact matrix exponential.
 
 Usage: rayleigh_taylor_linear_theory.py [--rho-heavy 1.8] [--rho-light 1] [--nu 0.00238095]
-       [--g 1] [--k 6.28319] [--h-up 1] [--h-low 1] [--sigma 0]
+       [--g 1] [--k 6.28319] [--h-up 1] [--h-low 1] [--sigma 0] [--table FILE [--t-end 4]]
+--table writes the release-from-rest curve eta(t)/eta0 (every 0.005 to --t-end) as CSV, with
+the parameters and s in '#' lines above the header: the reference `sphase validate
+rayleigh_taylor_growth` reads (validation/reference/rayleigh_taylor_linear_theory.csv).
 """
 import argparse
+import sys
 
 import numpy as np
 import scipy.linalg as sl
@@ -249,6 +253,8 @@ def main():
     p.add_argument("--h-up", type=float, default=1.0)
     p.add_argument("--h-low", type=float, default=1.0)
     p.add_argument("--sigma", type=float, default=0.0)
+    p.add_argument("--table", help="write the release-from-rest curve to this CSV file")
+    p.add_argument("--t-end", type=float, default=4.0, help="last time of --table")
     a = p.parse_args()
     par = (a.rho_heavy, a.rho_light, a.nu, a.g, a.k)
     At = (a.rho_heavy - a.rho_light) / (a.rho_heavy + a.rho_light)
@@ -288,6 +294,21 @@ def main():
               + ", ".join(f"{amp[i]:.4f}" for i in (100, 200, 400, 600)))
         print(f"  eta/(eta0 exp(s t)) at s t = 2, 4, 6: {ratio[200]:.4f}, {ratio[400]:.4f}, {ratio[600]:.4f}"
               " (a fit of exp(s t) belongs to the range where this is constant)")
+    if a.table:
+        if s_fin <= 0:
+            sys.exit("rayleigh_taylor_linear_theory.py: --table needs a growing mode")
+        t = np.arange(0.0, a.t_end + 1e-9, 0.005)
+        amp = amplitude(t, *par, a.h_up, a.h_low, a.sigma)
+        with open(a.table, "w") as f:
+            f.write("# Rayleigh-Taylor linear theory, interface released from rest: eta(t)/eta0\n")
+            f.write("# written by validation/rayleigh_taylor_linear_theory.py --table\n")
+            for name, v in (("rho_heavy", a.rho_heavy), ("rho_light", a.rho_light), ("nu", a.nu), ("g", a.g),
+                            ("k", a.k), ("h_up", a.h_up), ("h_low", a.h_low), ("sigma", a.sigma), ("s", s_fin)):
+                f.write(f"# {name} = {v:.12g}\n")
+            f.write("t,amplitude_ratio\n")
+            for ti, ai in zip(t, amp):
+                f.write(f"{ti:.4f},{ai:.10g}\n")
+        print(f"wrote {a.table} ({len(t)} rows)")
 
 
 if __name__ == "__main__":

@@ -68,6 +68,39 @@ TEST(LatticeFill, BallAndUnion) {
   EXPECT_NEAR(in_ball * 0.05 * 0.05, pi * 0.04, 0.01);  // area of the disc
 }
 
+TEST(LatticeFill, InsideALevelSetSurface) {
+  // shape = "inside": the lattice points where f(x, y) <= 0. A disc as a level set fills the
+  // same points as the ball of that radius; a perturbed disc r = R (1 + 0.05 cos 2θ) holds the
+  // points with r <= R (1 + 0.05 cos 2θ) and no other.
+  SimulationConfig c = unit_square(0.02);
+  RegionConfig ball;
+  ball.shape = RegionConfig::Shape::Ball;
+  ball.centre = {0.5, 0.5};
+  ball.radius = 0.2;
+  ball.phase = 1;
+  RegionConfig disc;
+  disc.shape = RegionConfig::Shape::Inside;
+  disc.surface = "(x - 0.5)^2 + (y - 0.5)^2 - 0.2^2";
+  disc.phase = 1;
+  c.regions = {ball};
+  const auto fb = cases::fill_fluid<2>(c);
+  c.regions = {disc};
+  const auto fd = cases::fill_fluid<2>(c);
+  ASSERT_EQ(fb.x.size(), fd.x.size());
+  for (std::size_t i = 0; i < fb.x.size(); ++i) EXPECT_EQ(fb.x[i], fd.x[i]);
+  disc.surface = "sqrt((x - 0.5)^2 + (y - 0.5)^2) - 0.2*(1 + 0.05*cos(2*atan2(y - 0.5, x - 0.5)))";
+  c.regions = {disc};
+  const auto fp = cases::fill_fluid<2>(c);
+  long expected = 0;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) {
+      const double x = (i + 0.5) * 0.02 - 0.5, y = (j + 0.5) * 0.02 - 0.5;
+      if (std::hypot(x, y) <= 0.2 * (1 + 0.05 * std::cos(2 * std::atan2(y, x)))) ++expected;
+    }
+  EXPECT_EQ(static_cast<long>(fp.x.size()), expected);
+  EXPECT_GT(fp.x.size(), fb.x.size() / 2);
+}
+
 TEST(LatticeFill, WallLayersCoverTheSupportIncludingCorners) {
   SimulationConfig c = unit_square(0.1);  // support 2h = 0.4 → 4 layers
   EXPECT_EQ(cases::wall_layer_count(c), 4);

@@ -129,6 +129,71 @@ TEST(CaseSolver, DifferencePressureTermIgnoresThePressureLevel) {
   EXPECT_GT(norm(s1 - s0), 1e-3 * scale);
 }
 
+TEST(PressureDensityWeightedAdami2012, DifferenceFormByHand) {
+  const double h = 0.1;
+  const Vec<2> r{{0.06, 0.08}};
+  const Vec<2> grad = r * (dw2(0.1, h) / 0.1);
+  // A gas particle a (ρ 1.2, p 2) next to a liquid particle b (ρ 1000, p 3): the symmetric form
+  // takes p̃ = (ρ_b p_a + ρ_a p_b)/(ρ_a + ρ_b); the difference form p̃ − p_a = ρ_a (p_b − p_a)/(ρ_a + ρ_b).
+  const double pa = 2, ra = 1.2, va = 0.5, pb = 3, rb = 1000, vb = 0.25;
+  const double s = va * va + vb * vb;
+  const Vec<2> sym = PressureDensityWeightedAdami2012::pair_force(pa, ra, va, pb, rb, vb, grad);
+  EXPECT_NEAR(sym[0], -s * (rb * pa + ra * pb) / (ra + rb) * grad[0], 1e-12);
+  const Vec<2> dif = PressureDensityWeightedAdami2012::difference_force(pa, ra, va, pb, rb, vb, grad);
+  EXPECT_NEAR(dif[0], -s * ra * (pb - pa) / (ra + rb) * grad[0], 1e-15);
+  EXPECT_NEAR(dif[1], -s * ra * (pb - pa) / (ra + rb) * grad[1], 1e-15);
+  // The gas particle hardly feels the liquid's higher pressure (weight ρ_a/(ρ_a + ρ_b) = 0.0012);
+  // the liquid particle (b seen from b) takes the difference with weight ρ_b/(ρ_a + ρ_b).
+  const Vec<2> dif_b = PressureDensityWeightedAdami2012::difference_force(pb, rb, vb, pa, ra, va, Vec<2>(-grad));
+  EXPECT_NEAR(dif_b[0], s * rb * (pa - pb) / (ra + rb) * grad[0], 1e-12);
+  // Within one phase (equal densities) it is the single-phase difference form of Monaghan (1992).
+  const Vec<2> one = PressureDensityWeightedAdami2012::difference_force(pa, 1000.0, va, pb, 1000.0, vb, grad);
+  const Vec<2> mon = PressureDifferenceMonaghan1992::pair_force(pa, va, pb, vb, grad);
+  EXPECT_NEAR(one[0], mon[0], 1e-15);
+  EXPECT_NEAR(one[1], mon[1], 1e-15);
+  // It is the symmetric form less p_a (V_a² + V_b²) ∇W.
+  const Vec<2> level = -(s * pa) * grad;
+  EXPECT_NEAR(dif[0], sym[0] - level[0], 1e-12);
+  // A uniform pressure exerts no force across the interface either.
+  const Vec<2> u = PressureDensityWeightedAdami2012::difference_force(7.0, ra, va, 7.0, rb, vb, grad);
+  EXPECT_EQ(u[0], 0.0);
+  EXPECT_EQ(u[1], 0.0);
+}
+
+TEST(CaseSolver, MultiphaseDifferenceTermIgnoresThePressureLevel) {
+  // A jittered 20 × 20 arrangement, water in the left half and air (density ratio 833) in the
+  // right: raising the background pressure by 5e4 Pa leaves every particle's acceleration
+  // unchanged with the multiphase difference form (pressure_term = "difference" with two
+  // phases), and changes it with the density-weighted symmetric form.
+  const double dx = 0.05;
+  std::mt19937 rng(5);
+  const auto fl = jittered_lattice(dx, 0.2, rng, [](int i, int) { return i < 10 ? 0 : 1; });
+  auto accelerations = [&](PressureTerm term, double p_bg) {
+    SimulationConfig c = two_phase_open_box(dx);
+    c.phases[0].viscosity = c.phases[1].viscosity = 0;
+    c.pressure_term = term;
+    c.background_pressure = p_bg;
+    CaseSolver<2, WendlandC2<2>> s(c, fl, {});
+    s.evaluate();
+    std::vector<Vec<2>> a(fl.x.size());
+    const auto& f = s.fluid();
+    for (std::size_t i = 0; i < f.size(); ++i) a[static_cast<std::size_t>(f.id[i])] = f.a[i];
+    return a;
+  };
+  const auto d0 = accelerations(PressureTerm::Difference, 500), d1 = accelerations(PressureTerm::Difference, 50500);
+  const auto w0 = accelerations(PressureTerm::DensityWeighted, 500), w1 = accelerations(PressureTerm::DensityWeighted, 50500);
+  const double scale = 5e4 / (1.2 * dx);  // Δp/(ρ_air dx)
+  double dmax = 0, wmax = 0, amax = 0;
+  for (std::size_t i = 0; i < d0.size(); ++i) {
+    dmax = std::max(dmax, norm(Vec<2>(d1[i] - d0[i])));
+    wmax = std::max(wmax, norm(Vec<2>(w1[i] - w0[i])));
+    amax = std::max(amax, norm(d0[i]));
+  }
+  EXPECT_GT(amax, 0.0);
+  EXPECT_LT(dmax, 1e-9 * scale);
+  EXPECT_GT(wmax, 1e-3 * scale);
+}
+
 TEST(ViscousHuAdams2006, PairForceByHand) {
   const double h = 0.1, r = 0.1, eta2 = 1e-4 * h * h;
   const double mu = ViscousHuAdams2006::pair_viscosity(1e-3, 1.8e-5);

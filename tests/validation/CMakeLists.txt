@@ -42,7 +42,12 @@ sphase_add_validation_with(poiseuille_re0.1_isph_pps poiseuille_re0.1 600 valida
 sphase_add_validation_with(poiseuille_re10_isph_gps poiseuille_re10 600 validation
                            --set scheme.name=isph_gps --set scheme.density_correction=true)
 sphase_add_validation(rayleigh_taylor 1200 validation)
-sphase_add_validation(rayleigh_taylor_growth 600 validation)
+# The paper's case with the multiphase difference pressure term and shifting (about 25 s on one thread).
+sphase_add_validation_with(rayleigh_taylor_difference rayleigh_taylor 1200 validation
+                           --set particles.pressure_term=difference --set particles.shifting=fickian)
+# Small-amplitude growth with periodic sides against the exact linear theory of two viscous
+# fluids, at 120 per wavelength with the difference pressure term (about 75 s on one thread).
+sphase_add_validation(rayleigh_taylor_growth 900 validation)
 sphase_add_validation(smoke_3d 300 validation)
 sphase_add_validation(hydrostatic_gas_liquid 600 validation)
 sphase_add_validation(heat_slab 300 validation)
@@ -85,6 +90,12 @@ sphase_add_validation(hysing_case1 600 slow)
 # (docs/validation.md; 1,327 s on 2 threads; CTest gives it one thread, not timed, hence the long timeout).
 sphase_add_validation_with(hysing_case1_160_h3dx hysing_case1 3600 slow --set particles.resolution=160
                            --set particles.smoothing_length_ratio=3.0)
+# The 2-D drop oscillating in its mode n = 2 at 160 x 160 against the viscous normal mode
+# (about 140 s on one thread): period and decay rate.
+sphase_add_validation(oscillating_drop 900 validation)
+# Hysing et al. (2009) test case 2, density ratio 1000, at 1/40 (about 3.5 min on one thread): the
+# time of the first velocity maximum misses its 5 % (docs/validation.md).
+sphase_add_validation(hysing_case2 1200 slow)
 # The paper's air bubble in water at half its resolution, 60 x 100 (about 70 s on one thread).
 sphase_add_validation_with(rising_bubble_paper_60 rising_bubble_paper 900 validation --set particles.resolution=60)
 

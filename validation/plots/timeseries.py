@@ -4,7 +4,7 @@
 usage: timeseries.py DIR  -> DIR/timeseries.png
   DIR/series.csv            t,<quantity>...  (required)
   DIR/series_reference.csv  t,<quantity>...  (optional; same column names, any subset)
-  DIR/series_meta.csv       key,value with title [, xlabel]  (optional)
+  DIR/series_meta.csv       key,value with title [, xlabel] [, log_y = 1: logarithmic y axes]  (optional)
 """
 import numpy as np
 
@@ -35,6 +35,8 @@ def main():
         m = np.isfinite(s["t"]) & np.isfinite(s[q])
         ax.plot(s["t"][m], s[q][m], "-", color="C0", lw=1.5, label="sphase")
         ax.set_ylabel(q)
+        if meta.get("log_y") == "1":
+            ax.set_yscale("log")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[-1, 0].set_xlabel(meta.get("xlabel", "t"))

@@ -28,6 +28,7 @@ template <int D>
 struct CompiledRegion {
   const RegionConfig* region;
   std::optional<Expression> height;
+  std::optional<Expression> surface;      // Inside: the level-set function
   std::optional<Expression> temperature;  // initial temperature here, if the region gives one
   std::vector<CompiledRegion> parts;
 
@@ -38,6 +39,7 @@ struct CompiledRegion {
       if (D == 3) vars.push_back("y");
       height = Expression::parse(r.height, vars);
     }
+    if (r.shape == RegionConfig::Shape::Inside) surface = Expression::parse(r.surface, coordinate_names<D>());
     for (const auto& p : r.parts) parts.emplace_back(p);
   }
 
@@ -59,6 +61,8 @@ struct CompiledRegion {
         const double f = (*height)(std::span<const double>(args.data(), D - 1));
         return r.shape == RegionConfig::Shape::Below ? x[D - 1] < f : x[D - 1] > f;
       }
+      case RegionConfig::Shape::Inside:
+        return evaluate_at(*surface, x) <= 0;
       case RegionConfig::Shape::Union:
         for (const auto& p : parts)
           if (p.contains(x)) return true;

@@ -76,13 +76,14 @@ struct HeatConfig {
 
 /// A region of the domain filled with one phase; later regions override earlier ones.
 struct RegionConfig {
-  enum class Shape { Box, Ball, Below, Above, Union };
+  enum class Shape { Box, Ball, Below, Above, Inside, Union };
   Shape shape = Shape::Box;
   int phase = 0;                       // index into SimulationConfig::phases (unused for parts)
   std::vector<Real> min, max;          // Box [m]
   std::vector<Real> centre;            // Ball (circle in 2-D, sphere in 3-D) [m]
   Real radius = 0;                     // Ball [m]
   std::string height;                  // Below/Above: vertical coordinate of the surface, f(x) or f(x, y)
+  std::string surface;                 // Inside: a level-set function f(x, y[, z]); the region is where f <= 0
   std::vector<RegionConfig> parts;     // Union
   std::string temperature;             // initial temperature here (a number or an expression of x, y, z); "": the default [K]
 };

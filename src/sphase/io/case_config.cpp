@@ -60,7 +60,8 @@ std::string temperature_text(Table& t, const std::string& key, const std::vector
 
 // Horizontal coordinates of the lattice columns (x, and y in 3-D), where surfaces are evaluated.
 struct LatticeColumns {
-  std::vector<double> x, y;
+  std::vector<double> x, y;            // the horizontal coordinates (y in 3-D only)
+  std::array<std::vector<double>, 3> axis;  // every lattice coordinate along each axis
 };
 
 /// A surface f(x) or f(x, y) must be finite at every lattice column, or the region is undefined there.
@@ -80,6 +81,22 @@ void check_finite_surface(Table& t, const std::string& text, int dim, const Latt
     }
 }
 
+/// A level-set surface f(x, y[, z]) must be finite at every lattice point.
+void check_finite_level_set(Table& t, const std::string& text, int dim, const LatticeColumns& cols) {
+  const auto f = cases::Expression::parse(text, coordinate_names(dim));
+  const std::size_t nz = dim == 3 ? cols.axis[2].size() : 1;
+  for (std::size_t k = 0; k < nz; ++k)
+    for (double y : cols.axis[1])
+      for (double x : cols.axis[0]) {
+        std::array<double, 3> at{x, y, dim == 3 ? cols.axis[2][k] : 0.0};
+        const double v = f(std::span<const double>(at.data(), static_cast<std::size_t>(dim)));
+        if (!std::isfinite(v))
+          t.fail("surface", "expression '" + excerpt(text) + "' is not finite (" + (std::isnan(v) ? "nan" : "inf") +
+                                ") at the lattice point x = " + num(at[0]) + ", y = " + num(at[1]) +
+                                (dim == 3 ? ", z = " + num(at[2]) : "") + "; the region must be defined over the whole domain");
+      }
+}
+
 RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& phase_index, bool is_part,
                          const LatticeColumns& cols, bool heat) {
   RegionConfig r;
@@ -92,7 +109,7 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
     else if (t.has("temperature"))
       t.fail("temperature", "an initial temperature needs heat transfer: add a [heat] table (docs/case-format.md)");
   }
-  const std::string shape = t.choice("shape", {"box", "ball", "below", "above", "union"});
+  const std::string shape = t.choice("shape", {"box", "ball", "below", "above", "inside", "union"});
   const auto n = static_cast<std::size_t>(dim);
   if (shape == "box") {
     r.shape = RegionConfig::Shape::Box;
@@ -115,6 +132,15 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
       t.fail("height", e.what());
     }
     check_finite_surface(t, r.height, dim, cols);
+  } else if (shape == "inside") {
+    r.shape = RegionConfig::Shape::Inside;
+    r.surface = t.string("surface");
+    try {
+      (void)cases::Expression::parse(r.surface, coordinate_names(dim));
+    } catch (const Error& e) {
+      t.fail("surface", e.what());
+    }
+    check_finite_level_set(t, r.surface, dim, cols);
   } else {
     r.shape = RegionConfig::Shape::Union;
     for (Table part : t.array_of_tables("part")) r.parts.push_back(read_region(part, dim, phase_index, true, cols, heat));
@@ -706,10 +732,12 @@ SimulationConfig read_case(CaseDocument& doc) {
   read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
 
   // The difference form of the pressure term (physics/pressure/pressure_difference_monaghan1992.hpp).
+  // With several phases it is the density-weighted term's difference form
+  // (physics/pressure/pressure_density_weighted_adami2012.hpp).
   if (c.pressure_term == PressureTerm::Difference) {
-    if (c.phases.size() > 1)
-      part.fail("pressure_term", "\"difference\" is a single-phase form: the case defines " + std::to_string(c.phases.size()) +
-                                     " phases (use \"hu_adams2006\" or \"density_weighted\")");
+    if (c.phases.size() > 1 && c.shifting != ShiftingKind::Fickian)
+      part.fail("pressure_term", "\"difference\" exerts no force on the particles' disorder: with several phases it needs "
+                                 "particle shifting (particles.shifting = \"fickian\")");
     if (c.projection_scheme())
       part.fail("pressure_term", "\"difference\" is a term of the weakly compressible scheme (scheme.name = \"wcsph\"); the "
                                  "projection schemes take \"hu_adams2006\" or \"density_weighted\"");
@@ -739,6 +767,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   for (long i = 0; i < lattice.n[0]; ++i) cols.x.push_back(c.domain_min[0] + (static_cast<double>(i) + 0.5) * c.dx);
   if (c.dim == 3)
     for (long j = 0; j < lattice.n[1]; ++j) cols.y.push_back(c.domain_min[1] + (static_cast<double>(j) + 0.5) * c.dx);
+  for (int d = 0; d < c.dim; ++d)
+    for (long i = 0; i < lattice.n[static_cast<std::size_t>(d)]; ++i)
+      cols.axis[static_cast<std::size_t>(d)].push_back(c.domain_min[d] + (static_cast<double>(i) + 0.5) * c.dx);
   for (Table r : root.array_of_tables("region")) c.regions.push_back(read_region(r, c.dim, phase_index, false, cols, c.heat.enabled));
   if (c.regions.empty()) root.fail("region", "at least one [[region]] table is required to place fluid");
 

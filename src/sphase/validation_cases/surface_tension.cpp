@@ -1,6 +1,8 @@
 #include "sphase/validation_cases/surface_tension.hpp"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +20,22 @@
 namespace sphase::validation {
 
 namespace fs = std::filesystem;
+
+namespace {
+void write_csv_rows(const fs::path& file, const std::string& header, const std::vector<std::vector<double>>& rows) {
+  io::write_file_atomic(file, [&](std::ostream& os) {
+    os << header << '\n';
+    char buf[64];
+    for (const auto& r : rows) {
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%.10g", r[k]);
+        os << (k ? "," : "") << buf;
+      }
+      os << '\n';
+    }
+  });
+}
+}  // namespace
 
 std::vector<Check> square_droplet(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets,
                                   double dp_tolerance) {
@@ -269,6 +287,179 @@ std::vector<Check> hysing_case1(const std::string& case_name, const fs::path& ou
           {"max_rise_velocity", v_max.value, v_ref.value, 0.02, true},
           {"time_of_max_rise_velocity", v_max.time, v_ref.time, 0.05, true},
           {"centroid_y_at_end", y_end, y_ref, 0.02, true}};
+}
+
+std::vector<Check> hysing_case2(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  const SimulationConfig& cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.phases.size() == 2, "the Hysing validation expects a 2-D case of two phases");
+  const std::string gas = cfg.phases[static_cast<std::size_t>(cfg.regions.back().phase)].name;  // the bubble
+  const RunResult rr = dispatch(cfg, [&]<int D, class K>() -> RunResult {
+    CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+    RunOptions opt{output, false, true, lc.resolved_toml};
+    Runner<D, K> runner(s, opt);
+    return runner.run();
+  });
+  const auto ours = read_columns(output / "diagnostics.csv", {"time", "circularity", "centroid_y_" + gas, "velocity_y_" + gas});
+  const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "hysing2009_case2_moonmd_l4.txt";
+  std::ifstream in(ref_file);
+  SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
+  std::vector<double> rt, rc, ry, rv;
+  for (double t, z, c, y, v; in >> t >> z >> c >> y >> v;) { rt.push_back(t); rc.push_back(c); ry.push_back(y); rv.push_back(v); }
+  const std::vector<double>& t = ours[0];
+  SPHASE_REQUIRE(t.size() > 20, "too few diagnostics rows (" << t.size() << ")");
+  auto interp = [](const std::vector<double>& x, const std::vector<double>& y, double at) {
+    const auto it = std::upper_bound(x.begin(), x.end(), at);
+    const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - x.begin()), 1, x.size() - 1);
+    const double w = (at - x[j - 1]) / (x[j] - x[j - 1]);
+    return y[j - 1] + w * (y[j] - y[j - 1]);
+  };
+  // Rise velocity: (y_c(t + 0.05) − y_c(t − 0.05)) / 0.1 where both are in the run.
+  const double half = 0.05;
+  std::vector<double> tv, vc;
+  for (double at : t)
+    if (at - half >= t.front() - 1e-12 && at + half <= t.back() + 1e-12) {
+      tv.push_back(at);
+      vc.push_back((interp(t, ours[2], at + half) - interp(t, ours[2], at - half)) / (2 * half));
+    }
+  const double first_window = 1.0;  // the reference's first maximum is at 0.73, its minimum after it at 1.45
+  auto first_max = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    Extremum e{-1e300, 0};
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k] <= first_window && y[k] > e.value) e = {y[k], x[k]};
+    return e;
+  };
+  const Extremum v_max = first_max(tv, vc), v_ref = first_max(rt, rv);
+  const Extremum v_raw = first_max(t, ours[3]);
+  std::printf("%s: %zu fluid particles (dx = %.5g), %.3g fluid particle-steps/s, %ld steps, %.3g s; bubble phase '%s'\n",
+              case_name.c_str(), rr.fluid_particles, cfg.dx, rr.particle_steps_per_second, rr.steps, rr.wall_seconds, gas.c_str());
+  std::printf("%s: first max of the rise velocity (d y_c/dt over 0.1, t <= %.3g) %.4f at t = %.3g (reference %.4f at %.3g); the gas "
+              "particles' mean velocity, with its acoustic oscillation, peaks at %.4f (t = %.3g) (reported)\n",
+              case_name.c_str(), first_window, v_max.value, v_max.time, v_ref.value, v_ref.time, v_raw.value, v_raw.time);
+  std::vector<Check> checks{{"first_max_rise_velocity", v_max.value, v_ref.value, 0.03, true},
+                            {"time_of_first_max_rise_velocity", v_max.time, v_ref.time, 0.05, true}};
+  for (double at : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
+    if (at <= t.back() + 1e-9)
+      std::printf("%s: t = %.2f: circularity %.4f (reference %.4f), centroid y %.4f (%.4f), rise velocity %.4f (%.4f)\n",
+                  case_name.c_str(), at, interp(t, ours[1], at), interp(rt, rc, at), interp(t, ours[2], at), interp(rt, ry, at),
+                  at + half <= t.back() ? interp(tv, vc, at) : std::nan(""), interp(rt, rv, at));
+  if (t.back() >= 1.25 - 1e-9) checks.push_back({"circularity_at_t1.25", interp(t, ours[1], 1.25), interp(rt, rc, 1.25), 0.03, true});
+  if (t.back() >= 3 - 1e-9) checks.push_back({"centroid_y_at_t3", interp(t, ours[2], 3.0), interp(rt, ry, 3.0), 0.03, true});
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "hysing_case2.py";
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\" " + gas;
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else std::printf("sphase: plot written to %s\n", (output / "hysing_case2.png").string().c_str());
+  return checks;
+}
+
+std::vector<Check> oscillating_drop(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets) {
+  const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
+  SimulationConfig cfg = lc.config;
+  SPHASE_REQUIRE(cfg.dim == 2 && cfg.phases.size() == 2 && cfg.regions.size() == 2 && cfg.has_surface_tension() &&
+                     std::all_of(cfg.gravity.begin(), cfg.gravity.end(), [](Real g) { return g == 0; }),
+                 "the drop-oscillation validation expects a 2-D case of two phases, an ambient and a drop region, surface tension "
+                 "and no gravity");
+  const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "oscillating_drop_linear_theory.txt";
+  std::ifstream in(ref_file);
+  SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
+  std::map<std::string, double> par;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("# ", 0) == 0 && line.find(" = ") != std::string::npos) {
+      const auto eq = line.find(" = ");
+      par[line.substr(2, eq - 2)] = std::stod(line.substr(eq + 3));
+    }
+  const int drop = cfg.regions[1].phase, ambient = cfg.regions[0].phase;
+  const double R = par["R"];
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+  SPHASE_REQUIRE(same(par["sigma"], cfg.surface_tension.front().coefficient) &&
+                     same(par["rho_i"], cfg.phases[static_cast<std::size_t>(drop)].density) &&
+                     same(par["rho_o"], cfg.phases[static_cast<std::size_t>(ambient)].density) &&
+                     same(par["mu_i"], cfg.phases[static_cast<std::size_t>(drop)].viscosity) &&
+                     same(par["mu_o"], cfg.phases[static_cast<std::size_t>(ambient)].viscosity) && par["n"] == 2,
+                 "the case's drop is not that of " << ref_file.filename().string()
+                     << ": regenerate it with validation/oscillating_drop_linear_theory.py --reference");
+  const double omega = par["omega"], beta = par["beta"];
+  // The amplitude of the mode cos 2θ about the drop's centroid: for r = R (1 + ε cos 2θ),
+  // Σ_drop V (Δx² − Δy²) = ∫ r² cos 2θ dA = π R⁴ ε (to first order in ε), every 0.005.
+  cfg.output_interval = 0.005;
+  cfg.write_vtk = false;
+  std::vector<std::array<double, 2>> series;
+  const RunResult rr = dispatch(cfg, [&]<int D, class K>() -> RunResult {
+    if constexpr (D != 2) {
+      throw Error("the drop-oscillation validation is 2-D");
+    } else {
+      CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+      RunOptions opt{output, false, true, lc.resolved_toml};
+      Runner<D, K> runner(s, opt);
+      return runner.run([&](const CaseSolver<D, K>& sv) {
+        const auto& f = sv.fluid();
+        double cx = 0, cy = 0, n = 0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (f.phase[i] == drop) { cx += f.x[i][0]; cy += f.x[i][1]; n += 1; }
+        cx /= n;
+        cy /= n;
+        double m2 = 0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (f.phase[i] == drop) {
+            const double dx = f.x[i][0] - cx, dy = f.x[i][1] - cy;
+            m2 += f.vol[i] * (dx * dx - dy * dy);
+          }
+        series.push_back({sv.time(), m2 / (pi * R * R * R * R)});
+      });
+    }
+  });
+  // Zero crossings (linear interpolation) after the first 0.05, and the largest |ε| between two
+  // successive crossings (parabola through the three samples about it).
+  std::vector<double> zeros;
+  for (std::size_t k = 1; k < series.size(); ++k) {
+    const auto& [t0, e0] = series[k - 1];
+    const auto& [t1, e1] = series[k];
+    if (t0 >= 0.05 && e0 != 0 && (e0 < 0) != (e1 < 0)) zeros.push_back(t0 + (t1 - t0) * e0 / (e0 - e1));
+  }
+  SPHASE_REQUIRE(zeros.size() >= 4, "only " << zeros.size() << " zero crossings of the mode's amplitude: the run is too short");
+  std::vector<std::array<double, 2>> peaks;  // (t, ln |ε|)
+  for (std::size_t z = 0; z + 1 < zeros.size(); ++z) {
+    std::size_t best = 0;
+    double emax = -1;
+    for (std::size_t k = 1; k + 1 < series.size(); ++k)
+      if (series[k][0] > zeros[z] && series[k][0] < zeros[z + 1] && std::abs(series[k][1]) > emax) { emax = std::abs(series[k][1]); best = k; }
+    if (best == 0) continue;
+    const double ym = std::abs(series[best - 1][1]), y0 = std::abs(series[best][1]), yp = std::abs(series[best + 1][1]);
+    const double h = series[best + 1][0] - series[best][0];
+    const double den = ym - 2 * y0 + yp;
+    const double shift = den != 0 ? 0.5 * (ym - yp) / den : 0;
+    peaks.push_back({series[best][0] + shift * h, std::log(y0 - 0.25 * (ym - yp) * shift)});
+  }
+  auto slope = [](const std::vector<std::array<double, 2>>& xy) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = static_cast<double>(xy.size());
+    for (const auto& [x, y] : xy) { sx += x; sy += y; sxx += x * x; sxy += x * y; }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  };
+  std::vector<std::array<double, 2>> zk;
+  for (std::size_t k = 0; k < zeros.size(); ++k) zk.push_back({static_cast<double>(k), zeros[k]});
+  const double period = 2 * slope(zk);
+  const double decay = -slope(peaks);
+  std::vector<std::vector<double>> rows, ref;
+  const double e0 = series.front()[1];
+  for (const auto& [t, e] : series) {
+    rows.push_back({t, e});
+    ref.push_back({t, e0 * std::exp(-beta * t) * std::cos(omega * t)});
+  }
+  write_csv_rows(output / "series.csv", "t,amplitude", rows);
+  write_csv_rows(output / "series_reference.csv", "t,amplitude", ref);
+  io::write_file_atomic(output / "series_meta.csv", [&](std::ostream& os) {
+    os << "key,value\ntitle,\"Drop oscillation n = 2: amplitude vs viscous linear theory eps0 exp(-beta t) cos(omega t)\"\n";
+  });
+  std::printf("%s: %zu fluid particles (dx = %.5g), %ld steps, %.3g s; %zu zero crossings, %zu peaks; amplitude at t = 0: %.4f "
+              "(the lattice's sampling of 0.05); theory: period %.4f (inviscid %.4f), decay rate %.4f\n",
+              case_name.c_str(), rr.fluid_particles, cfg.dx, rr.steps, rr.wall_seconds, zeros.size(), peaks.size(), e0,
+              2 * pi / omega, 2 * pi / par["omega_inviscid"], beta);
+  const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "timeseries.py";
+  const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\"";
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());
+  else std::printf("sphase: plot written to %s\n", (output / "timeseries.png").string().c_str());
+  return {{"period", period, 2 * pi / omega, 0.02, true}, {"decay_rate", decay, beta, 0.10, true}};
 }
 
 }  // namespace sphase::validation

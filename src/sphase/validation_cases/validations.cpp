@@ -1,6 +1,7 @@
 #include "sphase/validation_cases/validations.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -453,55 +454,102 @@ std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
   if constexpr (D != 2) {
     throw Error("the Rayleigh-Taylor growth validation is 2-D");
   } else {
-    SimulationConfig cfg = lc.config;
-    SPHASE_REQUIRE(cfg.regions.size() == 2, "expects the rayleigh_taylor case (two regions)");
-    const double a0 = 0.02;
-    cfg.regions[1].height = "1 - " + std::to_string(a0) + "*sin(2*pi*x)";
-    cfg.t_end = 1.2;
-    cfg.output_interval = 0.1;
+    // The small-amplitude mode sin(k x) of the periodic case (cases/rayleigh_taylor_linear.toml)
+    // against the exact linear theory of two viscous fluids between no-slip walls, for an
+    // interface released from rest: eta(t)/eta0 = F(t), tabulated by
+    // validation/rayleigh_taylor_linear_theory.py --table (the reference file's parameters must
+    // be the case's). F is not a pure exponential (it approaches 0.548 exp(s t) only for s t > 3):
+    // the measured amplitude is fitted by C F(lambda t) over the outputs where |a| <= 0.05 (k a <=
+    // 0.31, linear), C and lambda free, and the measured growth rate is lambda s. The amplitude
+    // is the mode's Fourier coefficient of the light phase's area,
+    //   a(t) = -(2/L) sum_{light} V_b sin(k (x_b - x_min)),
+    // the interface displacement for a single-valued interface (an integral over particles: no
+    // contour and no noise of its extremes).
+    const SimulationConfig& cfg = lc.config;
+    SPHASE_REQUIRE(cfg.phases.size() == 2 && cfg.regions.size() == 2, "expects the rayleigh_taylor_linear case (two phases, two regions)");
+    SPHASE_REQUIRE(cfg.boundary[0][0] == BoundaryKind::Periodic, "expects periodic sides (the sin(k x) mode is an eigenmode of a periodic box only)");
+    const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "rayleigh_taylor_linear_theory.csv";
+    std::ifstream in(ref_file);
+    SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
+    std::map<std::string, double> par;
+    std::vector<double> ft, ff;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# ", 0) == 0 && line.find(" = ") != std::string::npos) {
+        const auto eq = line.find(" = ");
+        par[line.substr(2, eq - 2)] = std::stod(line.substr(eq + 3));
+      } else if (!line.empty() && line[0] != '#' && line[0] != 't') {
+        const auto comma = line.find(',');
+        ft.push_back(std::stod(line.substr(0, comma)));
+        ff.push_back(std::stod(line.substr(comma + 1)));
+      }
+    }
+    const double L = cfg.domain_max[0] - cfg.domain_min[0];
+    const double k = 2 * pi / L;
     const double rho_l = cfg.phases[0].density, rho_h = cfg.phases[1].density;
-    const double At = (rho_h - rho_l) / (rho_h + rho_l);
+    const double nu = cfg.phases[0].viscosity / rho_l;
     const double g = std::abs(cfg.gravity[1]);
-    const double nu = cfg.phases[0].viscosity / cfg.phases[0].density;
-    const double k = 2 * pi / (cfg.domain_max[0] - cfg.domain_min[0]);
-    const double sigma_theory = std::sqrt(At * g * k + nu * nu * k * k * k * k) - nu * k * k;
+    const double y_mid = 0.5 * (cfg.domain_min[1] + cfg.domain_max[1]);
+    auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+    SPHASE_REQUIRE(same(par["rho_heavy"], rho_h) && same(par["rho_light"], rho_l) && same(par["nu"], nu) &&
+                       same(par["nu"], cfg.phases[1].viscosity / rho_h) && same(par["g"], g) && same(par["k"], k) &&
+                       same(par["h_up"], cfg.domain_max[1] - y_mid) && same(par["h_low"], y_mid - cfg.domain_min[1]) &&
+                       par["sigma"] == 0 && !cfg.has_surface_tension(),
+                   "the case's fluids or box are not those of " << ref_file.filename().string()
+                       << ": regenerate it with validation/rayleigh_taylor_linear_theory.py --table");
+    const double s_theory = par["s"];
+    SPHASE_REQUIRE(ft.size() > 2 && cfg.t_end * 1.3 < ft.back(), "the reference table ends before the run (t = " << ft.back() << ")");
     CaseSolver<2, K> s(cfg, cases::fill_fluid<2>(cfg), cases::fill_walls<2>(cfg));
     std::vector<std::vector<double>> series;
     RunOptions opt{ctx.output, false, true, lc.resolved_toml};
     Runner<2, K> runner(s, opt);
-    runner.run([&](const CaseSolver<2, K>& sv) {
-      const auto segs = colour_contour(sv.fluid(), sv.fluid_cells(), sv.kernel(), 1, sv.box(), 0.5 * cfg.dx);
-      double ymin = 1e30, ymax = -1e30;
-      for (const auto& sg : segs)
-        for (const auto& p : {sg.a, sg.b})
-          if (p[0] > 0.1 && p[0] < 0.9 && p[1] > 0.5 && p[1] < 1.5) { ymin = std::min(ymin, p[1]); ymax = std::max(ymax, p[1]); }
-      series.push_back({sv.time(), 0.5 * (ymax - ymin)});
+    const int light = 0;
+    const RunResult rr = runner.run([&](const CaseSolver<2, K>& sv) {
+      const auto& f = sv.fluid();
+      double sum = 0;
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.phase[i] == light) sum += f.vol[i] * std::sin(k * (f.x[i][0] - cfg.domain_min[0]));
+      series.push_back({sv.time(), -2 * sum / L});
     });
-    // Least squares of log a(t) − log(a(0) cosh(σ t)) over the run, by a fine scan of σ.
-    const double amp0 = series.front()[1];
-    auto misfit = [&](double sg) {
-      double e = 0;
-      for (const auto& r : series)
-        if (r[0] > 0 && r[1] > 0) {
-          const double d = std::log(r[1]) - std::log(amp0 * std::cosh(sg * r[0]));
-          e += d * d;
-        }
-      return e;
+    auto F = [&](double t) {  // linear interpolation in the table
+      const auto it = std::upper_bound(ft.begin(), ft.end(), t);
+      const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - ft.begin()), 1, ft.size() - 1);
+      const double w = (t - ft[j - 1]) / (ft[j] - ft[j - 1]);
+      return ff[j - 1] + w * (ff[j] - ff[j - 1]);
     };
-    double sigma = 0, best = 1e300;
-    for (double sg = 0.01; sg < 4; sg += 1e-4)
-      if (const double e = misfit(sg); e < best) { best = e; sigma = sg; }
+    const double a_linear = 0.05;
+    std::vector<std::array<double, 2>> fit;  // (t, log |a|) of the linear range
+    for (const auto& r : series)
+      if (r[0] > 0 && std::abs(r[1]) <= a_linear && r[1] != 0) fit.push_back({r[0], std::log(std::abs(r[1]))});
+    SPHASE_REQUIRE(fit.size() >= 10, "only " << fit.size() << " outputs in the linear range |a| <= " << a_linear);
+    double best = std::numeric_limits<double>::infinity(), lambda = 1, offset = 0;
+    for (double lam = 0.5; lam <= 1.5; lam += 1e-4) {
+      double c = 0;
+      for (const auto& p : fit) c += p[1] - std::log(F(lam * p[0]));
+      c /= static_cast<double>(fit.size());
+      double e = 0;
+      for (const auto& p : fit) { const double d = p[1] - std::log(F(lam * p[0])) - c; e += d * d; }
+      if (e < best) { best = e; lambda = lam; offset = c; }
+    }
+    const double s_measured = lambda * s_theory;
     std::vector<std::vector<double>> rows, ref;
     for (const auto& r : series) {
-      rows.push_back({r[0], r[1]});
-      ref.push_back({r[0], amp0 * std::cosh(sigma_theory * r[0])});
+      rows.push_back({r[0], std::abs(r[1])});
+      ref.push_back({r[0], std::exp(offset) * F(r[0])});
     }
     write_csv(ctx.output / "series.csv", "t,amplitude", rows);
     write_csv(ctx.output / "series_reference.csv", "t,amplitude", ref);
-    write_meta(ctx.output, "series", {{"title", "Rayleigh-Taylor amplitude: sphase vs linear theory a(0) cosh(sigma t)"}});
+    write_meta(ctx.output, "series", {{"title", "Rayleigh-Taylor mode amplitude: sphase vs exact linear theory (release from rest)"},
+                                      {"log_y", "1"}});
     plot("timeseries", ctx.output);
-    std::printf("%s: linear theory sigma = %.4f (A = %.4f, k = %.4f, nu = %.5g)\n", ctx.name.c_str(), sigma_theory, At, k, nu);
-    return {{"growth_rate_sigma", sigma, sigma_theory, 0.10, true}};
+    std::printf("%s: %zu fluid particles (dx = %.5g), %ld steps, %.3g s; exact linear theory s = %.4f (walls at y = %g, %g; "
+                "the approximation sqrt(A g k + nu^2 k^4) - nu k^2 = %.4f); fit of C F(lambda t) over t in (0, %.3g] "
+                "(|a| <= %.2g, %zu outputs): lambda = %.4f, C = %.4f (a(0) = %.5f), rms misfit of log a %.4f\n",
+                ctx.name.c_str(), rr.fluid_particles, cfg.dx, rr.steps, rr.wall_seconds, s_theory, cfg.domain_min[1],
+                cfg.domain_max[1],
+                std::sqrt((rho_h - rho_l) / (rho_h + rho_l) * g * k + nu * nu * k * k * k * k) - nu * k * k,
+                fit.back()[0], a_linear, fit.size(), lambda, std::exp(offset), series.front()[1],
+                std::sqrt(best / static_cast<double>(fit.size())));
+    return {{"growth_rate_s", s_measured, s_theory, 0.03, true}};
   }
 }
 
@@ -1006,8 +1054,8 @@ const std::vector<Validation>& registry() {
        dispatch_case("poiseuille_re10", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return poiseuille<D, K>(c, lc); })},
       {"rayleigh_taylor", "the paper's Rayleigh-Taylor case: mass and interface vs Grenier et al. (2009) at t=1,3,5",
        dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor<D, K>(c, lc); })},
-      {"rayleigh_taylor_growth", "Rayleigh-Taylor small-amplitude growth rate against linear theory (within 10 %)",
-       dispatch_case("rayleigh_taylor", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor_growth<D, K>(c, lc); })},
+      {"rayleigh_taylor_growth", "Rayleigh-Taylor small-amplitude growth rate (periodic sides) against the exact linear theory of two viscous fluids (within 3 %)",
+       dispatch_case("rayleigh_taylor_linear", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return rayleigh_taylor_growth<D, K>(c, lc); })},
       {"heat_slab", "conduction in a homogeneous slab (paper Fig. 4): T at t=10 against eqs. 35-36 at 25, 50, 100 particles",
        dispatch_case("heat_slab", []<int D, class K>(Context& c, const io::LoadedCase& lc) { return heat_slab<D, K>(c, lc); })},
       {"heat_slab_inhomogeneous", "conduction across two materials (paper Fig. 5): T at t=10 against eqs. 35-36",
@@ -1049,6 +1097,10 @@ const std::vector<Validation>& registry() {
        [](Context& c) { return square_droplet("cube_to_sphere", c.output, c.sets, 0.03); }},
       {"hysing_case1", "rising bubble of Hysing et al. (2009), test case 1: circularity, rise velocity, centroid vs MooNMD (2 %, times 5 %)",
        [](Context& c) { return hysing_case1("hysing_case1", c.output, c.sets); }},
+      {"hysing_case2", "rising bubble of Hysing et al. (2009), test case 2, density ratio 1000: first max of the rise velocity, circularity at t = 1.25, centroid at t = 3 vs MooNMD (3 %, time 5 %)",
+       [](Context& c) { return hysing_case2("hysing_case2", c.output, c.sets); }},
+      {"oscillating_drop", "2-D drop oscillating in its mode n = 2, density ratio 1: period (2 %) and decay rate (10 %) against the viscous normal mode",
+       [](Context& c) { return oscillating_drop("oscillating_drop", c.output, c.sets); }},
       {"rising_bubble_paper", "the paper's air bubble in water (Fig. 3): Re 1000, Eo 200, density ratio 1000; stable to t = 6, phase masses exact, gas volume consistent with its interior pressure (1 %)",
        [](Context& c) { return rising_bubble_paper("rising_bubble_paper", c.output, c.sets); }},
       {"smoke_3d", "3-D two-phase smoke test (a few thousand particles, a few steps)",

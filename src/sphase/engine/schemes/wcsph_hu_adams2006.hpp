@@ -333,7 +333,9 @@ class WcsphHuAdams2006 {
     };
     auto with_pressure = [&]<Pairs Src>() {
       // The difference form: one phase (io/case_config.cpp), so no interface terms.
-      if (cfg.pressure_term == PressureTerm::Difference) with_heat.template operator()<Src, PressureDifference, Viscous>();
+      // Several phases: the density-weighted term in its difference form (a run-time λ).
+      if (cfg.pressure_term == PressureTerm::Difference && !interfaces) with_heat.template operator()<Src, PressureDifference, Viscous>();
+      else if (cfg.pressure_term == PressureTerm::Difference) with_sharpness.template operator()<Src, PressureWeighted>();
       else if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
       else with_sharpness.template operator()<Src, Pressure>();
     };
@@ -831,7 +833,10 @@ class WcsphHuAdams2006 {
       T pressure{};
       pressure.wall_pressure = wall_phase_pressure_.data();
       pressure.phases = nph;
-      if constexpr (std::is_same_v<T, PressureWeighted>) pressure.eos = eos_.data();
+      if constexpr (std::is_same_v<T, PressureWeighted>) {
+        pressure.eos = eos_.data();
+        pressure.difference = cfg.pressure_term == PressureTerm::Difference;
+      }
       return pressure;
     } else if constexpr (std::is_same_v<T, Viscous>) {
       return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_, viscous_volume_scale_};

@@ -6,6 +6,20 @@
 // gas particle does not feel the hydrostatic pressure variation inside the neighbouring liquid
 // (with eq. 15 it does, and is accelerated by ~ρ_liquid/ρ_gas · g). Within one phase it reduces
 // to ½(p_a + p_b)(V_a² + V_b²). Antisymmetric: momentum is conserved to round-off.
+//
+// Difference form (`difference`, the multiphase `particles.pressure_term = "difference"`): the
+// same sum less p_a Σ_b (V_a² + V_b²) ∇_a W_ab, the zeroth-order part that vanishes on a lattice
+// and in the continuum but not on an arrangement the flow has deformed by less than a spacing:
+//   a_a = −(1/m_a) Σ_b (V_a² + V_b²) (p̃_ab − p_a) ∇_a W_ab,   p̃_ab − p_a = ρ_a (p_b − p_a)/(ρ_a + ρ_b).
+// Within one phase it is −(1/ρ_a) Σ_b V_b (p_b − p_a) ∇_a W_ab (V_a ≈ V_b), the difference form of
+// Monaghan (1992) (pressure_difference_monaghan1992.hpp): a uniform pressure exerts no force on
+// any arrangement, so the pressure level is no elastic stiffness of the deformed lattice (with the
+// symmetric form a small-amplitude Rayleigh–Taylor interface grows 17 % too slowly at p ≈ 1.4 and
+// 49 % at p ≈ 6, docs/validation.md). Across an interface the weight ρ_a/(ρ_a + ρ_b) keeps what the
+// symmetric form does: a gas particle hardly feels the liquid's pressure gradient (weight
+// ~ρ_gas/ρ_liquid), a liquid particle takes the gas neighbour's difference in full. Not
+// antisymmetric: momentum is conserved to the accuracy of the gradient; there is no restoring
+// force on disorder, so the case needs particle shifting (io/case_config.cpp).
 // Units: p [Pa], ρ [kg/m³], V [m^D], ∇W [1/m^(D+1)] → m_a a_a [N].
 #include "sphase/core/pair_term.hpp"
 #include "sphase/physics/eos/tait.hpp"
@@ -22,6 +36,13 @@ struct PressureDensityWeightedAdami2012 {
                            const Vec<D>& grad_w) {
     return -((vol_a * vol_a + vol_b * vol_b) * interparticle_pressure(p_a, rho_a, p_b, rho_b)) * grad_w;
   }
+  /// The difference form's m_a a_a: −(V_a² + V_b²) ρ_a (p_b − p_a)/(ρ_a + ρ_b) ∇_a W_ab, from the
+  /// difference itself (no cancellation of the pressure level; exactly 0 for a uniform pressure).
+  template <int D>
+  SPHASE_INLINE static Vec<D> difference_force(Real p_a, Real rho_a, Real vol_a, Real p_b, Real rho_b, Real vol_b,
+                                               const Vec<D>& grad_w) {
+    return -((vol_a * vol_a + vol_b * vol_b) * (rho_a * (p_b - p_a) / (rho_a + rho_b))) * grad_w;
+  }
 
   /// Pair-loop term: fluid pairs, and wall pairs with the wall pressure each phase sees and the
   /// wall density for the pair from that pressure through a's EOS (Adami et al. 2012), or, with
@@ -34,6 +55,7 @@ struct PressureDensityWeightedAdami2012 {
     const Real* wall_pressure;  // [wall * phases + phase] [Pa]
     std::size_t phases;
     const TaitEos* eos;         // per phase; nullptr: the wall takes ρ_a
+    bool difference = false;    // the difference form (a run-time choice; the symmetric form's pairs are unchanged)
 
     struct Particle { Real p, rho, vol; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
@@ -41,13 +63,20 @@ struct PressureDensityWeightedAdami2012 {
               f.template get<fluid_field::phase>(i)};
     }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      if (difference) {
+        const Vec<D> grad = g.grad();
+        return {Sums<D, sums>(difference_force(a.p, a.rho, a.vol, b.p, b.rho, b.vol, grad)),
+                Sums<D, sums>(difference_force(b.p, b.rho, b.vol, a.p, a.rho, a.vol, Vec<D>(-grad)))};
+      }
       const Vec<D> f = pair_force(a.p, a.rho, a.vol, b.p, b.rho, b.vol, g.grad());
       return {Sums<D, sums>(f), Sums<D, sums>(-f)};
     }
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       const Real p_w = wall_pressure[k * phases + static_cast<std::size_t>(a.phase)];
       const Real rho_w = eos ? eos[a.phase].density(p_w) : a.rho;
-      return Sums<D, sums>(pair_force(a.p, a.rho, a.vol, p_w, rho_w, w.template get<wall_field::vol>(k), g.grad()));
+      const Real vol_w = w.template get<wall_field::vol>(k);
+      if (difference) return Sums<D, sums>(difference_force(a.p, a.rho, a.vol, p_w, rho_w, vol_w, g.grad()));
+      return Sums<D, sums>(pair_force(a.p, a.rho, a.vol, p_w, rho_w, vol_w, g.grad()));
     }
   };
 };
