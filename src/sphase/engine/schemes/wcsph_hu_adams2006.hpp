@@ -332,8 +332,8 @@ class WcsphHuAdams2006 {
       else with_tension.template operator()<Src, PressureT>();
     };
     auto with_pressure = [&]<Pairs Src>() {
-      // The difference form: one phase (io/case_config.cpp), so no interface terms.
-      // Several phases: the density-weighted term in its difference form (a run-time λ).
+      // The difference form: with one phase Monaghan's, without interface terms; with several
+      // the density-weighted term in its difference form (a run-time flag of that term).
       if (cfg.pressure_term == PressureTerm::Difference && !interfaces) with_heat.template operator()<Src, PressureDifference, Viscous>();
       else if (cfg.pressure_term == PressureTerm::Difference) with_sharpness.template operator()<Src, PressureWeighted>();
       else if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();

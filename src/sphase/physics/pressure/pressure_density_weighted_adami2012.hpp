@@ -7,19 +7,23 @@
 // (with eq. 15 it does, and is accelerated by ~ρ_liquid/ρ_gas · g). Within one phase it reduces
 // to ½(p_a + p_b)(V_a² + V_b²). Antisymmetric: momentum is conserved to round-off.
 //
-// Difference form (`difference`, the multiphase `particles.pressure_term = "difference"`): the
-// same sum less p_a Σ_b (V_a² + V_b²) ∇_a W_ab, the zeroth-order part that vanishes on a lattice
-// and in the continuum but not on an arrangement the flow has deformed by less than a spacing:
-//   a_a = −(1/m_a) Σ_b (V_a² + V_b²) (p̃_ab − p_a) ∇_a W_ab,   p̃_ab − p_a = ρ_a (p_b − p_a)/(ρ_a + ρ_b).
-// Within one phase it is −(1/ρ_a) Σ_b V_b (p_b − p_a) ∇_a W_ab (V_a ≈ V_b), the difference form of
-// Monaghan (1992) (pressure_difference_monaghan1992.hpp): a uniform pressure exerts no force on
-// any arrangement, so the pressure level is no elastic stiffness of the deformed lattice (with the
-// symmetric form a small-amplitude Rayleigh–Taylor interface grows 17 % too slowly at p ≈ 1.4 and
-// 49 % at p ≈ 6, docs/validation.md). Across an interface the weight ρ_a/(ρ_a + ρ_b) keeps what the
-// symmetric form does: a gas particle hardly feels the liquid's pressure gradient (weight
-// ~ρ_gas/ρ_liquid), a liquid particle takes the gas neighbour's difference in full. Not
-// antisymmetric: momentum is conserved to the accuracy of the gradient; there is no restoring
-// force on disorder, so the case needs particle shifting (io/case_config.cpp).
+// Difference form (`difference`, what `particles.pressure_term = "difference"` gives with two or
+// more phases): the same sum less p_a Σ_b (V_a² + V_b²) ∇_a W_ab, the zeroth-order part that
+// vanishes on a lattice and in the continuum but not on an arrangement the flow has deformed by
+// less than a spacing:
+//   a_a = −(1/m_a) Σ_b (V_a² + V_b²) (p̃_ab − p_a) ∇_a W_ab,   p̃_ab − p_a = ρ_a (p_b − p_a)/(ρ_a + ρ_b),
+// computed from the difference p_b − p_a (no cancellation of the pressure level). Within one
+// phase it is −(1/ρ_a) Σ_b V_b (p_b − p_a) ∇_a W_ab (V_a ≈ V_b), the difference form of Monaghan
+// (1992) (pressure_difference_monaghan1992.hpp): a uniform pressure exerts no force on any
+// arrangement, so the pressure level is no elastic stiffness of the deformed lattice (with the
+// symmetric form a small-amplitude Rayleigh–Taylor mode grows 8.6 % too slowly at 120 particles
+// per wavelength, with this form 0.5 %: docs/validation.md). Across an interface the weight
+// ρ_a/(ρ_a + ρ_b) keeps what the density weighting does: a gas particle hardly feels the liquid's
+// pressure gradient (weight ~ρ_gas/ρ_liquid), a liquid particle takes the gas neighbour's
+// difference in full. Not antisymmetric: momentum is conserved to the accuracy of the gradient;
+// there is no restoring force on disorder, so the case needs particle shifting
+// (io/case_config.cpp). A capillary oscillation is worse with it (docs/validation.md, the
+// oscillating drop): the symmetric form stays the default.
 // Units: p [Pa], ρ [kg/m³], V [m^D], ∇W [1/m^(D+1)] → m_a a_a [N].
 #include "sphase/core/pair_term.hpp"
 #include "sphase/physics/eos/tait.hpp"
