@@ -16,26 +16,12 @@
 #include "sphase/io/case_config.hpp"
 #include "sphase/run/runner.hpp"
 #include "sphase/validation_cases/mass_by_id.hpp"
+#include "sphase/validation_cases/tables.hpp"
 
 namespace sphase::validation {
 
 namespace fs = std::filesystem;
 
-namespace {
-void write_csv_rows(const fs::path& file, const std::string& header, const std::vector<std::vector<double>>& rows) {
-  io::write_file_atomic(file, [&](std::ostream& os) {
-    os << header << '\n';
-    char buf[64];
-    for (const auto& r : rows) {
-      for (std::size_t k = 0; k < r.size(); ++k) {
-        std::snprintf(buf, sizeof buf, "%.10g", r[k]);
-        os << (k ? "," : "") << buf;
-      }
-      os << '\n';
-    }
-  });
-}
-}  // namespace
 
 std::vector<Check> square_droplet(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets,
                                   double dp_tolerance) {
@@ -360,14 +346,7 @@ std::vector<Check> oscillating_drop(const std::string& case_name, const fs::path
                  "the drop-oscillation validation expects a 2-D case of two phases, an ambient and a drop region, surface tension "
                  "and no gravity");
   const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "oscillating_drop_linear_theory.txt";
-  std::ifstream in(ref_file);
-  SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
-  std::map<std::string, double> par;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("# ", 0) == 0 && line.find(" = ") != std::string::npos) {
-      const auto eq = line.find(" = ");
-      par[line.substr(2, eq - 2)] = std::stod(line.substr(eq + 3));
-    }
+  std::map<std::string, double> par = read_reference_parameters(ref_file);
   const int drop = cfg.regions[1].phase, ambient = cfg.regions[0].phase;
   const double R = par["R"];
   auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
@@ -446,8 +425,8 @@ std::vector<Check> oscillating_drop(const std::string& case_name, const fs::path
     rows.push_back({t, e});
     ref.push_back({t, e0 * std::exp(-beta * t) * std::cos(omega * t)});
   }
-  write_csv_rows(output / "series.csv", "t,amplitude", rows);
-  write_csv_rows(output / "series_reference.csv", "t,amplitude", ref);
+  write_csv(output / "series.csv", "t,amplitude", rows);
+  write_csv(output / "series_reference.csv", "t,amplitude", ref);
   io::write_file_atomic(output / "series_meta.csv", [&](std::ostream& os) {
     os << "key,value\ntitle,\"Drop oscillation n = 2: amplitude vs viscous linear theory eps0 exp(-beta t) cos(omega t)\"\n";
   });

@@ -22,6 +22,7 @@
 #include "sphase/validation_cases/check.hpp"
 #include "sphase/validation_cases/mass_by_id.hpp"
 #include "sphase/validation_cases/surface_tension.hpp"
+#include "sphase/validation_cases/tables.hpp"
 
 namespace sphase::validation {
 
@@ -44,20 +45,6 @@ struct Validation {
 
 io::LoadedCase load(const std::string& case_name, const Context& ctx) {
   return io::load_case(io::resolve_case(case_name), ctx.sets);
-}
-
-void write_csv(const fs::path& file, const std::string& header, const std::vector<std::vector<double>>& rows) {
-  io::write_file_atomic(file, [&](std::ostream& os) {
-    os << header << '\n';
-    char buf[64];
-    for (const auto& r : rows) {
-      for (std::size_t k = 0; k < r.size(); ++k) {
-        std::snprintf(buf, sizeof buf, "%.10g", r[k]);
-        os << (k ? "," : "") << buf;
-      }
-      os << '\n';
-    }
-  });
 }
 
 void write_meta(const fs::path& dir, const std::string& stem, const std::map<std::string, std::string>& kv) {
@@ -469,20 +456,15 @@ std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
     SPHASE_REQUIRE(cfg.phases.size() == 2 && cfg.regions.size() == 2, "expects the rayleigh_taylor_linear case (two phases, two regions)");
     SPHASE_REQUIRE(cfg.boundary[0][0] == BoundaryKind::Periodic, "expects periodic sides (the sin(k x) mode is an eigenmode of a periodic box only)");
     const fs::path ref_file = fs::path(SPHASE_SOURCE_DIR) / "validation" / "reference" / "rayleigh_taylor_linear_theory.csv";
-    std::ifstream in(ref_file);
-    SPHASE_REQUIRE(in, "cannot read reference " << ref_file.string());
-    std::map<std::string, double> par;
+    std::vector<std::string> table;
+    std::map<std::string, double> par = read_reference_parameters(ref_file, &table);
     std::vector<double> ft, ff;
-    for (std::string line; std::getline(in, line);) {
-      if (line.rfind("# ", 0) == 0 && line.find(" = ") != std::string::npos) {
-        const auto eq = line.find(" = ");
-        par[line.substr(2, eq - 2)] = std::stod(line.substr(eq + 3));
-      } else if (!line.empty() && line[0] != '#' && line[0] != 't') {
+    for (const std::string& line : table)
+      if (line[0] != 't') {  // past the header t,amplitude_ratio
         const auto comma = line.find(',');
         ft.push_back(std::stod(line.substr(0, comma)));
         ff.push_back(std::stod(line.substr(comma + 1)));
       }
-    }
     const double L = cfg.domain_max[0] - cfg.domain_min[0];
     const double k = 2 * pi / L;
     const double rho_l = cfg.phases[0].density, rho_h = cfg.phases[1].density;
