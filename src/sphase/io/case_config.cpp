@@ -58,10 +58,9 @@ std::string temperature_text(Table& t, const std::string& key, const std::vector
   return text;
 }
 
-// Horizontal coordinates of the lattice columns (x, and y in 3-D), where surfaces are evaluated.
+// The lattice's coordinates along each axis, where surfaces and level sets are evaluated.
 struct LatticeColumns {
-  std::vector<double> x, y;            // the horizontal coordinates (y in 3-D only)
-  std::array<std::vector<double>, 3> axis;  // every lattice coordinate along each axis
+  std::array<std::vector<double>, 3> axis;
 };
 
 /// A surface f(x) or f(x, y) must be finite at every lattice column, or the region is undefined there.
@@ -69,10 +68,10 @@ void check_finite_surface(Table& t, const std::string& text, int dim, const Latt
   std::vector<std::string> vars{"x"};
   if (dim == 3) vars.push_back("y");
   const auto f = cases::Expression::parse(text, vars);
-  const std::size_t ny = dim == 3 ? cols.y.size() : 1;
+  const std::size_t ny = dim == 3 ? cols.axis[1].size() : 1;
   for (std::size_t j = 0; j < ny; ++j)
-    for (double x : cols.x) {
-      std::array<double, 2> at{x, dim == 3 ? cols.y[j] : 0.0};
+    for (double x : cols.axis[0]) {
+      std::array<double, 2> at{x, dim == 3 ? cols.axis[1][j] : 0.0};
       const double v = f(std::span<const double>(at.data(), static_cast<std::size_t>(dim - 1)));
       if (!std::isfinite(v))
         t.fail("height", "expression '" + excerpt(text) + "' is not finite (" + (std::isnan(v) ? "nan" : "inf") +
@@ -764,9 +763,6 @@ SimulationConfig read_case(CaseDocument& doc) {
   // Regions.
   const auto lattice = lattice_size(c, part, has_spacing);
   LatticeColumns cols;
-  for (long i = 0; i < lattice.n[0]; ++i) cols.x.push_back(c.domain_min[0] + (static_cast<double>(i) + 0.5) * c.dx);
-  if (c.dim == 3)
-    for (long j = 0; j < lattice.n[1]; ++j) cols.y.push_back(c.domain_min[1] + (static_cast<double>(j) + 0.5) * c.dx);
   for (int d = 0; d < c.dim; ++d)
     for (long i = 0; i < lattice.n[static_cast<std::size_t>(d)]; ++i)
       cols.axis[static_cast<std::size_t>(d)].push_back(c.domain_min[d] + (static_cast<double>(i) + 0.5) * c.dx);

@@ -22,7 +22,6 @@ namespace sphase::validation {
 
 namespace fs = std::filesystem;
 
-
 std::vector<Check> square_droplet(const std::string& case_name, const fs::path& output, const std::vector<std::string>& sets,
                                   double dp_tolerance) {
   const io::LoadedCase lc = io::load_case(io::resolve_case(case_name), sets);
@@ -294,19 +293,13 @@ std::vector<Check> hysing_case2(const std::string& case_name, const fs::path& ou
   for (double t, z, c, y, v; in >> t >> z >> c >> y >> v;) { rt.push_back(t); rc.push_back(c); ry.push_back(y); rv.push_back(v); }
   const std::vector<double>& t = ours[0];
   SPHASE_REQUIRE(t.size() > 20, "too few diagnostics rows (" << t.size() << ")");
-  auto interp = [](const std::vector<double>& x, const std::vector<double>& y, double at) {
-    const auto it = std::upper_bound(x.begin(), x.end(), at);
-    const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - x.begin()), 1, x.size() - 1);
-    const double w = (at - x[j - 1]) / (x[j] - x[j - 1]);
-    return y[j - 1] + w * (y[j] - y[j - 1]);
-  };
   // Rise velocity: (y_c(t + 0.05) − y_c(t − 0.05)) / 0.1 where both are in the run.
   const double half = 0.05;
   std::vector<double> tv, vc;
   for (double at : t)
     if (at - half >= t.front() - 1e-12 && at + half <= t.back() + 1e-12) {
       tv.push_back(at);
-      vc.push_back((interp(t, ours[2], at + half) - interp(t, ours[2], at - half)) / (2 * half));
+      vc.push_back((interpolate(t, ours[2], at + half) - interpolate(t, ours[2], at - half)) / (2 * half));
     }
   const double first_window = 1.0;  // the reference's first maximum is at 0.73, its minimum after it at 1.45
   auto first_max = [&](const std::vector<double>& x, const std::vector<double>& y) {
@@ -327,10 +320,10 @@ std::vector<Check> hysing_case2(const std::string& case_name, const fs::path& ou
   for (double at : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
     if (at <= t.back() + 1e-9)
       std::printf("%s: t = %.2f: circularity %.4f (reference %.4f), centroid y %.4f (%.4f), rise velocity %.4f (%.4f)\n",
-                  case_name.c_str(), at, interp(t, ours[1], at), interp(rt, rc, at), interp(t, ours[2], at), interp(rt, ry, at),
-                  at + half <= t.back() ? interp(tv, vc, at) : std::nan(""), interp(rt, rv, at));
-  if (t.back() >= 1.25 - 1e-9) checks.push_back({"circularity_at_t1.25", interp(t, ours[1], 1.25), interp(rt, rc, 1.25), 0.03, true});
-  if (t.back() >= 3 - 1e-9) checks.push_back({"centroid_y_at_t3", interp(t, ours[2], 3.0), interp(rt, ry, 3.0), 0.03, true});
+                  case_name.c_str(), at, interpolate(t, ours[1], at), interpolate(rt, rc, at), interpolate(t, ours[2], at), interpolate(rt, ry, at),
+                  at + half <= t.back() ? interpolate(tv, vc, at) : std::nan(""), interpolate(rt, rv, at));
+  if (t.back() >= 1.25 - 1e-9) checks.push_back({"circularity_at_t1.25", interpolate(t, ours[1], 1.25), interpolate(rt, rc, 1.25), 0.03, true});
+  if (t.back() >= 3 - 1e-9) checks.push_back({"centroid_y_at_t3", interpolate(t, ours[2], 3.0), interpolate(rt, ry, 3.0), 0.03, true});
   const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "hysing_case2.py";
   const std::string cmd = std::string(SPHASE_PYTHON) + " \"" + py.string() + "\" \"" + output.string() + "\" " + gas;
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "sphase: warning: plotting failed (%s)\n", cmd.c_str());

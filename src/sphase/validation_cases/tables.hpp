@@ -1,8 +1,9 @@
 #pragma once
 // The validations' small files: a series written as CSV (atomically, 10 significant digits),
-// and the '# key = value' lines at the head of a reference file that a script wrote with the
+// linear interpolation in a tabulated series, and the '# key = value' lines at the head of a reference file that a script wrote with the
 // parameters it computed the reference for (validation/rayleigh_taylor_linear_theory.py
 // --table, validation/oscillating_drop_linear_theory.py --reference).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,15 @@ inline void write_csv(const std::filesystem::path& file, const std::string& head
       os << '\n';
     }
   });
+}
+
+/// y(at) by linear interpolation in the series (x increasing, at least two points); beyond its
+/// ends, the end intervals extended.
+inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  const auto it = std::upper_bound(x.begin(), x.end(), at);
+  const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - x.begin()), 1, x.size() - 1);
+  const double w = (at - x[j - 1]) / (x[j] - x[j - 1]);
+  return y[j - 1] + w * (y[j] - y[j - 1]);
 }
 
 /// The '# key = value' lines of a reference file, and its other non-comment lines in `rows`

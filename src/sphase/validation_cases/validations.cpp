@@ -492,12 +492,7 @@ std::vector<Check> rayleigh_taylor_growth(Context& ctx, io::LoadedCase lc) {
         if (f.phase[i] == light) sum += f.vol[i] * std::sin(k * (f.x[i][0] - cfg.domain_min[0]));
       series.push_back({sv.time(), -2 * sum / L});
     });
-    auto F = [&](double t) {  // linear interpolation in the table
-      const auto it = std::upper_bound(ft.begin(), ft.end(), t);
-      const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - ft.begin()), 1, ft.size() - 1);
-      const double w = (t - ft[j - 1]) / (ft[j] - ft[j - 1]);
-      return ff[j - 1] + w * (ff[j] - ff[j - 1]);
-    };
+    auto F = [&](double t) { return interpolate(ft, ff, t); };
     const double a_linear = 0.05;
     std::vector<std::array<double, 2>> fit;  // (t, log |a|) of the linear range
     for (const auto& r : series)

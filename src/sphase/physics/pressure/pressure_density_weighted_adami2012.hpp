@@ -59,7 +59,7 @@ struct PressureDensityWeightedAdami2012 {
     const Real* wall_pressure;  // [wall * phases + phase] [Pa]
     std::size_t phases;
     const TaitEos* eos;         // per phase; nullptr: the wall takes ρ_a
-    bool difference = false;    // the difference form (a run-time choice; the symmetric form's pairs are unchanged)
+    bool difference = false;    // the difference form (a run-time choice)
 
     struct Particle { Real p, rho, vol; std::int32_t phase; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
