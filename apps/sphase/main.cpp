@@ -291,7 +291,8 @@ int check_case(const std::string& name, const std::vector<std::string>& sets, lo
                   c.phases[k].viscosity / c.phases[k].density);
     std::printf("  walls %zu particles (%d layers); start %s\n", s.walls().size(), cases::wall_layer_count(c),
                 c.projection_scheme() ? "at rho0, pressure from the Poisson equation"
-                                      : (c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)"));
+                                      : (c.equilibrium_start ? "in Laplace equilibrium (enclosed drops and bubbles at their surroundings' pressure plus the jump)"
+                                                             : c.hydrostatic_start ? "hydrostatic" : "at rho0 (uniform pressure)"));
     if (c.projection_scheme()) {
       std::printf("  scheme %s%s: Poisson solver %s, tolerance %.3g, at most %d iterations (no sound speed)\n",
                   c.scheme == SchemeKind::ProjectionGps ? "isph_gps (gauge projection)" : "isph_pps (pressure projection)",

@@ -89,7 +89,7 @@ TEST(ConductionClearyMonaghan1999, FixedTemperatureWallPairByHand) {
   SimulationConfig c = two_material_config(dx);
   c.phases.resize(1);
   c.boundary[0] = {BoundaryKind::NoSlip, BoundaryKind::Open};
-  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "2", 0};
+  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "2", 0, ""};
   cases::FluidLattice<2> fl;
   fl.x = {Vec<2>{{0.05, 0.5}}};
   fl.phase = {0};
@@ -255,6 +255,70 @@ TEST(HeatTransfer, TotalHeatIsConservedInAnAdiabaticBox) {
   }
 }
 
+// The projection schemes integrate the enthalpy too: the box of the test above (one material,
+// a Boussinesq flow, a random temperature field) keeps its total heat to round-off while the
+// field smooths out, and after t = 0.02 at the same step its temperatures match the weakly
+// compressible scheme's (the same conduction operator; the two differ by their time integration,
+// explicit Euler against kick-drift-kick, and slightly different flows): the rms difference is
+// below 0.1 % of the rms change of either (1e-4 measured). Before the projection schemes
+// integrated the enthalpy, their temperatures stayed at the initial field: a ratio of 1.
+TEST(HeatTransfer, ProjectionSchemesIntegrateTheEnthalpy) {
+  auto config = [](SchemeKind scheme) {
+    SimulationConfig c = two_material_config(0.05);
+    c.phases.resize(1);
+    c.phases[0].viscosity = 1;
+    c.phases[0].expansion = 0.01;
+    c.phases[0].conductivity = 200;  // a = k/(rho c) = 0.067: over t = 0.02 heat spreads about one spacing
+    for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
+    c.heat.conduction_only = false;
+    c.heat.buoyancy = HeatConfig::Buoyancy::Boussinesq;
+    c.heat.weight = false;
+    c.gravity = {0, -10};
+    c.scheme = scheme;
+    c.t_end = 1;
+    c.dt_max = 5e-4;  // both schemes at the same step (the projection's own would be the thermal limit, 0.01)
+    return c;
+  };
+  cases::FluidLattice<2> fl;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      fl.x.push_back(Vec<2>{{(i + 0.5) * 0.05, (j + 0.5) * 0.05}});
+      fl.phase.push_back(0);
+      fl.temperature.push_back(u(rng));
+    }
+  const double t_end = 0.02;
+  auto run = [&](SchemeKind scheme) {
+    SimulationConfig c = config(scheme);
+    CaseSolver<2, WendlandC2<2>> s(c, fl, cases::fill_walls<2>(c));
+    const double q0 = total_heat(s.fluid());
+    while (s.time() < t_end - 1e-12) {
+      s.clip_dt_to(t_end);
+      s.step();
+    }
+    EXPECT_NEAR(total_heat(s.fluid()), q0, 1e-12 * std::abs(q0)) << static_cast<int>(scheme);
+    std::vector<double> t(fl.x.size());
+    for (std::size_t i = 0; i < s.fluid().size(); ++i) t[static_cast<std::size_t>(s.fluid().id[i])] = s.fluid().T[i];
+    return t;
+  };
+  const auto wc = run(SchemeKind::WcsphHuAdams2006);
+  for (SchemeKind k : {SchemeKind::ProjectionGps, SchemeKind::ProjectionPps}) {
+    const auto pj = run(k);
+    double change = 0, change_pj = 0, diff = 0;
+    for (std::size_t i = 0; i < wc.size(); ++i) {
+      change += (wc[i] - fl.temperature[i]) * (wc[i] - fl.temperature[i]);
+      change_pj += (pj[i] - fl.temperature[i]) * (pj[i] - fl.temperature[i]);
+      diff += (pj[i] - wc[i]) * (pj[i] - wc[i]);
+    }
+    EXPECT_GT(change, 1e-3 * wc.size());  // heat did flow
+    std::printf("scheme %d: rms change %.4g (wcsph) %.4g (projection), rms difference %.4g\n", static_cast<int>(k),
+                std::sqrt(change / wc.size()), std::sqrt(change_pj / wc.size()), std::sqrt(diff / wc.size()));
+    EXPECT_LT(std::sqrt(diff / change), 1e-3) << "scheme " << static_cast<int>(k);
+    EXPECT_LT(std::sqrt(diff / change_pj), 1e-3) << "scheme " << static_cast<int>(k);
+  }
+}
+
 TEST(HeatTransfer, FixedFluxWallPutsInItsFlux) {
   // A box with a fixed flux q on y_min and adiabatic elsewhere: the heat rate into the fluid is
   // q times the side's length (the ghost-gradient pairs sum to q per unit area, within the
@@ -262,7 +326,7 @@ TEST(HeatTransfer, FixedFluxWallPutsInItsFlux) {
   SimulationConfig c = two_material_config(0.02);
   c.phases.resize(1);
   for (int d = 0; d < 2; ++d) c.boundary[d] = {BoundaryKind::NoSlip, BoundaryKind::NoSlip};
-  c.heat.walls[1][0] = {ThermalWallConfig::Kind::HeatFlux, "", 40.0};
+  c.heat.walls[1][0] = {ThermalWallConfig::Kind::HeatFlux, "", 40.0, ""};
   c.regions = {RegionConfig{}};
   c.regions[0].min = {0, 0};
   c.regions[0].max = {1, 1};
@@ -386,8 +450,8 @@ TEST(WallHeatFlux, LocalNusseltOfAGivenFieldByTheMethodOfPlanes) {
   // particles' heat from the end bins (measured: −26 % in each end bin at this spacing).
   const double dx = 0.02;
   SimulationConfig c = given_field_box(dx, {1, 1}, "(1 - x)*(1 + 0.5*cos(2*pi*y))");
-  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*cos(2*pi*y)", 0};
-  c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+  c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*cos(2*pi*y)", 0, ""};
+  c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0, ""};
   CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
   const auto fp = flux_parameters(s, dx);
   const auto inflow = wall_heat_inflow<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02);
@@ -430,8 +494,8 @@ TEST(WallHeatFlux, BoundaryLayerProfileIsExchangedToFirstOrder) {
     const int n = 60 * (i + 1);
     const double dx = 1.0 / n;
     SimulationConfig c = given_field_box(dx, {1, 1}, "1 - exp(-(1 - x)/0.125)");
-    c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1", 0};
-    c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+    c.heat.walls[0][0] = {ThermalWallConfig::Kind::Temperature, "1", 0, ""};
+    c.heat.walls[0][1] = {ThermalWallConfig::Kind::Temperature, "0", 0, ""};
     CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
     const auto fp = flux_parameters(s, dx);
     const auto nu = wall_nusselt_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02, 1,
@@ -456,8 +520,8 @@ TEST(WallHeatFlux, MethodOfPlanesWrapsAlongAPeriodicSide) {
   const double dx = 0.025;
   SimulationConfig c = given_field_box(dx, {2, 1}, "(1 - y)*(1 + 0.5*sin(pi*x))");
   c.boundary[0] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
-  c.heat.walls[1][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*sin(pi*x)", 0};
-  c.heat.walls[1][1] = {ThermalWallConfig::Kind::Temperature, "0", 0};
+  c.heat.walls[1][0] = {ThermalWallConfig::Kind::Temperature, "1 + 0.5*sin(pi*x)", 0, ""};
+  c.heat.walls[1][1] = {ThermalWallConfig::Kind::Temperature, "0", 0, ""};
   CaseSolver<2, WendlandC2<2>> s(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
   const auto fp = flux_parameters(s, dx);
   const auto q = wall_heat_through_surface<2>(s.fluid(), s.walls(), s.fluid_cells(), s.kernel(), fp.k, fp.eta2, fp.s02, 3, 1.0, 0,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <sstream>
 
 #include "sphase/cases/expression.hpp"
 #include "sphase/core/error.hpp"
@@ -126,15 +127,34 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
     for (int d = 0; d < D; ++d) x[d] = cfg.domain_min[d] + (i[d] + 0.5) * cfg.dx;
     int phase = -1;
     const Expression* temperature = heat ? &*t0 : nullptr;
+    const std::string* where = &cfg.heat.initial_temperature_where;
+    const std::string* text = &cfg.heat.initial_temperature;
     for (const auto& r : regions)
       if (r.contains(x)) {
         phase = r.region->phase;
-        if (r.temperature) temperature = &*r.temperature;
+        if (r.temperature) {
+          temperature = &*r.temperature;
+          where = &r.region->temperature_where;
+          text = &r.region->temperature;
+        }
       }
     if (phase >= 0) {
       out.x.push_back(x);
       out.phase.push_back(phase);
-      if (heat) out.temperature.push_back(evaluate_at<D>(*temperature, x));
+      if (heat) {
+        const double t = evaluate_at<D>(*temperature, x);
+        if (!(std::abs(t) <= 1e100)) {
+          std::ostringstream os;
+          os << *where << ": expression '" << (text->size() > 60 ? text->substr(0, 57) + "..." : *text) << "' is ";
+          if (std::isfinite(t)) os << t << ", beyond 1e100 K,";
+          else os << (std::isnan(t) ? "nan" : "inf");
+          os << " at the particle x = " << x[0];
+          for (int d = 1; d < D; ++d) os << ", " << "xyz"[d] << " = " << x[d];
+          os << "; the initial temperature must be finite (within 1e100) on every particle it applies to";
+          throw Error(os.str());
+        }
+        out.temperature.push_back(t);
+      }
     }
   });
   return out;

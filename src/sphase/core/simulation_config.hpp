@@ -55,6 +55,7 @@ struct ThermalWallConfig {
   Kind kind = Kind::Adiabatic;
   std::string temperature;  // Temperature: a number or an expression of x, y, z, t [K]
   Real heat_flux = 0;       // HeatFlux: heat flux into the fluid [W/m²]
+  std::string where;        // the key in the case file, for errors found after it is read
 };
 
 /// Heat transfer: conduction (paper eq. 19), thermal walls, buoyancy.
@@ -67,6 +68,7 @@ struct HeatConfig {
   Real reference_temperature = 0;      // T_ref of the buoyancy terms [K] (at the origin with a gradient)
   std::vector<Real> reference_temperature_gradient;  // ∇T_ref along g (Boussinesq only), empty: uniform [K/m]
   std::string initial_temperature = "0";  // a number or an expression of x, y, z [K]
+  std::string initial_temperature_where = "heat.initial_temperature";  // the key in the case file, for errors found on the particles
   bool conduction_only = false;        // particles do not move: only the heat equation (solids)
   Conduction conduction = Conduction::ClearyMonaghan1999;
   bool weight = true;                  // Boussinesq: keep the uniform weight g in the momentum equation
@@ -86,6 +88,7 @@ struct RegionConfig {
   std::string surface;                 // Inside: a level-set function f(x, y[, z]); the region is where f <= 0
   std::vector<RegionConfig> parts;     // Union
   std::string temperature;             // initial temperature here (a number or an expression of x, y, z); "": the default [K]
+  std::string temperature_where;       // the key in the case file, for errors found on the particles
 };
 
 /// Surface tension between two phases (paper eqs. 25-28).
@@ -133,6 +136,7 @@ struct SimulationConfig {
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]
   bool hydrostatic_start = false;  // initial density from the weight of the column above (else ρ0)
+  bool equilibrium_start = false;  // enclosed drops and bubbles at their surroundings' pressure + Laplace jump (cases/laplace_equilibrium_initial_state.hpp)
 
   std::vector<RegionConfig> regions;
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sphase/cases/hydrostatic_initial_state.hpp"
+#include "sphase/cases/laplace_equilibrium_initial_state.hpp"
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/core/error.hpp"
 #include "sphase/engine/particle_system.hpp"
@@ -229,11 +230,21 @@ class Solver {
                             "to fill the domain (a free surface is not supported yet: use scheme.name = \"wcsph\")");
     }
     const bool compress = Scheme::compressible(cfg);
-    const std::vector<Real> rho_start =
-        cfg.hydrostatic_start && compress
-            ? cases::hydrostatic_densities<D>(lattice.x, lattice.phase, eos, cfg.gravity, cfg.dx, cfg.background_pressure,
-                                              weight, scale)
-            : std::vector<Real>{};
+    std::vector<Real> rho_start;
+    if (cfg.equilibrium_start && compress) {
+      std::array<bool, D> periodic{};
+      for (int d = 0; d < D; ++d) periodic[d] = cfg.boundary[static_cast<std::size_t>(d)][0] == BoundaryKind::Periodic;
+      auto sigma = [&](std::int32_t a, std::int32_t b) {
+        for (const SurfaceTensionConfig& st : cfg.surface_tension)
+          if ((st.phase_a == a && st.phase_b == b) || (st.phase_a == b && st.phase_b == a)) return st.coefficient;
+        return Real(0);
+      };
+      rho_start = cases::laplace_equilibrium_densities<D>(lattice.x, lattice.phase, eos, cfg.gravity, cfg.dx, cfg.background_pressure,
+                                                          cfg.domain_min, cfg.domain_max, periodic, sigma);
+    } else if (cfg.hydrostatic_start && compress) {
+      rho_start = cases::hydrostatic_densities<D>(lattice.x, lattice.phase, eos, cfg.gravity, cfg.dx, cfg.background_pressure,
+                                                  weight, scale);
+    }
     for (std::size_t i = 0; i < lattice.x.size(); ++i) {
       const int ph = lattice.phase[i];
       SPHASE_REQUIRE(ph >= 0 && ph < static_cast<int>(cfg.phases.size()), "internal: bad phase index " << ph);
@@ -291,7 +302,62 @@ class Solver {
     throw InstabilityError(os.str());
   }
 
+  /// The case's keys that set a time-step limit (for errors about the time step).
+  std::string limit_keys(StepLimit l) const {
+    switch (l) {
+      case StepLimit::Acoustic: return "eos.sound_speed and the phases' density and gamma";
+      case StepLimit::Viscous: return "the phases' viscosity";
+      case StepLimit::BodyForce:
+        return "the largest acceleration: body_force.gravity, interface.surface_tension, interface.sharpness or the pressure";
+      case StepLimit::Maximum: return "time.max_dt";
+      case StepLimit::Thermal: return "the phases' conductivity and heat_capacity";
+      case StepLimit::Capillary: return "interface.surface_tension coefficient";
+      case StepLimit::Advective: return "the largest flow speed";
+    }
+    return "";
+  }
+
+  /// The state the case starts from, before anything is written: every particle's density,
+  /// pressure and mass (and enthalpy with heat) finite, and a first time step the run can
+  /// advance by (above 0, and at most 1e10 steps to time.end unless time.max_steps bounds the run).
+  void check_initial_state() const {
+    const FluidSet<D>& f = s_.fluid;
+    const SimulationConfig& cfg = s_.cfg;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const char* what = !std::isfinite(f.rho[i]) ? "density" : !std::isfinite(f.p[i]) ? "pressure" : !std::isfinite(f.mass[i]) ? "mass" : nullptr;
+      if (!what && cfg.heat.enabled && !std::isfinite(f.H[i])) what = "enthalpy H = c T";
+      if (!what && !std::isfinite(norm2(f.a[i]))) what = "acceleration |a|";
+      if (!what) continue;
+      std::ostringstream os;
+      os << "the initial state is not finite: particle " << f.id[i] << " (phase '" << cfg.phases[f.phase[i]].name << "', at";
+      for (int d = 0; d < D; ++d) os << ' ' << f.x[i][d];
+      os << ") has " << what << " = "
+         << (what[0] == 'd' ? f.rho[i] : what[0] == 'p' ? f.p[i] : what[0] == 'm' ? f.mass[i] : what[0] == 'a' ? norm(f.a[i]) : f.H[i]);
+      if (what[0] == 'a')
+        os << " (from body_force.gravity, interface.surface_tension, interface.sharpness, the viscosities or the pressure)";
+      else if (what[0] == 'e')
+        os << " (phase[" << f.phase[i] << "].heat_capacity " << cfg.phases[f.phase[i]].heat_capacity << " times T = " << f.T[i] << ")";
+      else
+        os << " (from the phase's density, eos.sound_speed, eos.background_pressure and body_force.gravity)";
+      throw Error(os.str());
+    }
+    if (!(s_.dt > 0) || !std::isfinite(s_.dt) || (cfg.max_steps <= 0 && cfg.t_end / s_.dt > 1e10)) {
+      std::ostringstream os;
+      os << "the first time step is " << s_.dt << " s (" << step_limit_name(s_.limit) << " limit, set by " << limit_keys(s_.limit)
+         << ")";
+      if (s_.dt > 0 && std::isfinite(s_.dt)) os << ": time.end = " << cfg.t_end << " s would take " << cfg.t_end / s_.dt << " steps (more than 1e10; time.max_steps bounds a run)";
+      else os << ": the run cannot advance";
+      throw Error(os.str());
+    }
+  }
+
   void check_stability(const StepScan& scan) const {
+    if (scan.first_bad == std::numeric_limits<std::size_t>::max() && !(s_.dt > 0)) {
+      std::ostringstream os;
+      os << "unstable at step " << s_.steps << ", t = " << s_.time << ": time step " << s_.dt << " (" << step_limit_name(s_.limit)
+         << " limit, set by " << limit_keys(s_.limit) << ")";
+      throw InstabilityError(os.str());
+    }
     if (scan.first_bad == std::numeric_limits<std::size_t>::max()) {
       if (s_.dt_initial > 0 && s_.dt < s_.cfg.dt_collapse_factor * s_.dt_initial) {
         std::ostringstream os;
@@ -334,6 +400,7 @@ Solver<D, Kernel, Scheme>::Solver(const SimulationConfig& cfg, const cases::Flui
   scheme_.evaluate(s_);
   s_.dt = scheme_.time_step(s_, scheme_.scan(s_));
   s_.dt_initial = s_.dt;
+  check_initial_state();
 }
 
 template <int D, class Kernel, class Scheme>

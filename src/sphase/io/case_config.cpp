@@ -104,7 +104,10 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
     for (const auto& [n, i] : phase_index) names.push_back(n);
     const std::string ph = t.choice("phase", names);
     r.phase = phase_index.at(ph);
-    if (heat) r.temperature = temperature_text(t, "temperature", coordinate_names(dim));
+    if (heat) {
+      r.temperature = temperature_text(t, "temperature", coordinate_names(dim));
+      if (!r.temperature.empty()) r.temperature_where = t.where("temperature");
+    }
     else if (t.has("temperature"))
       t.fail("temperature", "an initial temperature needs heat transfer: add a [heat] table (docs/case-format.md)");
   }
@@ -176,6 +179,41 @@ LatticeSize lattice_size(const SimulationConfig& c, Table& part, bool has_spacin
 constexpr double kLargest = 1e100;   // magnitudes whose products (ρ², p V², μ u / r) stay finite
 constexpr double kSmallest = 1e-100;
 
+/// Heat-transfer inputs and what the non-dimensional form derives from Ra and Pr, each error at the
+/// key the user wrote.
+void check_heat_magnitudes(const SimulationConfig& c, std::optional<Table>& heat, std::optional<Table>& nondim,
+                           std::vector<Table>& phases) {
+  if (!c.heat.enabled) return;
+  const std::string beyond = " where the solver's products of enthalpies, conductivities and temperatures overflow; "
+                             "choose units in which the values are moderate";
+  if (nondim) {
+    const HeatConfig& h = c.heat;
+    if (h.rayleigh > kLargest) nondim->fail("rayleigh", num(h.rayleigh) + " is beyond 1e100," + beyond);
+    if (h.prandtl > kLargest || h.prandtl < kSmallest) nondim->fail("prandtl", num(h.prandtl) + " is outside [1e-100, 1e100]," + beyond);
+    if (h.rayleigh < kSmallest) nondim->fail("rayleigh", num(h.rayleigh) + " is below 1e-100," + beyond);
+    const PhaseConfig& p = c.phases[0];
+    const int up = c.dim - 1;
+    const double L = c.domain_max[up] - c.domain_min[up];
+    const double g = h.rayleigh * h.prandtl / (L * L * L);
+    if (!(g <= kLargest) || !(g >= kSmallest))
+      nondim->fail(h.rayleigh * h.prandtl > 1 ? "rayleigh" : "prandtl",
+                   "gives the gravity Ra Pr / L^3 = " + num(g) + " (L = " + num(L) + ", the domain's height), outside [1e-100, 1e100]," + beyond);
+    if (!(p.viscosity <= kLargest))
+      nondim->fail("prandtl", "gives the viscosity Pr rho = " + num(p.viscosity) + " Pa s (rho = " + num(p.density) +
+                                  " of phase '" + excerpt(p.name) + "'), beyond 1e100," + beyond);
+    return;
+  }
+  for (std::size_t k = 0; k < c.phases.size(); ++k) {
+    const PhaseConfig& p = c.phases[k];
+    if (p.conductivity > kLargest) phases[k].fail("conductivity", num(p.conductivity) + " W/(m K) is beyond 1e100," + beyond);
+    if (p.heat_capacity > kLargest || p.heat_capacity < kSmallest)
+      phases[k].fail("heat_capacity", num(p.heat_capacity) + " J/(kg K) is outside [1e-100, 1e100]," + beyond);
+    if (std::abs(p.expansion) > kLargest) phases[k].fail("thermal_expansion", num(p.expansion) + " 1/K is beyond 1e100," + beyond);
+  }
+  if (heat && std::abs(c.heat.reference_temperature) > kLargest)
+    heat->fail("reference_temperature", num(c.heat.reference_temperature) + " K is beyond 1e100," + beyond);
+}
+
 void check_magnitudes(const SimulationConfig& c, Table& root, Table& dom, Table& eos, std::vector<Table>& phases,
                       std::optional<Table>& body_force) {
   (void)root;
@@ -218,6 +256,47 @@ void check_magnitudes(const SimulationConfig& c, Table& root, Table& dom, Table&
     for (int d = 0; d < c.dim; ++d)
       if (std::abs(c.gravity[d]) > kLargest)
         body_force->fail("gravity", "components beyond 1e100 m/s^2," + beyond);
+}
+
+/// A wall temperature T(x, y[, z], t) must be finite on its side (at the lattice's coordinates
+/// along the side and its ends) at t = 0 and at 64 times up to time.end: a pole there would
+/// otherwise surface as a non-finite velocity a step later.
+void check_wall_temperatures(const SimulationConfig& c) {
+  if (!c.heat.enabled) return;
+  for (int d = 0; d < c.dim; ++d)
+    for (int side = 0; side < 2; ++side) {
+      const ThermalWallConfig& w = c.heat.walls[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)];
+      if (w.kind != ThermalWallConfig::Kind::Temperature) continue;
+      std::vector<std::string> vars = coordinate_names(c.dim);
+      vars.push_back("t");
+      const auto f = cases::Expression::parse(w.temperature, vars);
+      // Coordinates along each axis: the side's own position along d, else the lattice's and the ends.
+      std::array<std::vector<double>, 3> axis;
+      for (int e = 0; e < c.dim; ++e) {
+        if (e == d) { axis[e] = {side == 0 ? c.domain_min[e] : c.domain_max[e]}; continue; }
+        const long n = std::lround((c.domain_max[e] - c.domain_min[e]) / c.dx);
+        axis[e].push_back(c.domain_min[e]);
+        for (long k = 0; k < n; ++k) axis[e].push_back(c.domain_min[e] + (k + 0.5) * c.dx);
+        axis[e].push_back(c.domain_max[e]);
+      }
+      if (c.dim == 2) axis[2] = {0.0};
+      constexpr int kTimes = 64;
+      for (int it = 0; it <= kTimes; ++it) {
+        const double t = c.t_end * it / kTimes;
+        for (double z : axis[2])
+          for (double y : axis[1])
+            for (double x : axis[0]) {
+              std::array<double, 4> at{x, y, z, t};
+              if (c.dim == 2) at[2] = t;
+              const double v = f(std::span<const double>(at.data(), static_cast<std::size_t>(c.dim + 1)));
+              if (!(std::abs(v) <= kLargest))
+                throw Error(w.where + ": expression '" + excerpt(w.temperature) + "' is " +
+                            (std::isnan(v) ? std::string("not finite (nan)") : std::isinf(v) ? std::string("not finite (inf)") : num(v) + ", beyond 1e100 K,") +
+                            " on the wall at x = " + num(x) + ", y = " + num(y) + (c.dim == 3 ? ", z = " + num(z) : std::string()) +
+                            ", t = " + num(t) + "; a wall temperature must be finite (within 1e100) on its side from t = 0 to time.end");
+            }
+      }
+    }
 }
 
 /// Runs whose intervals or length make them impossible to finish.
@@ -353,6 +432,7 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
                                  : (b == "reference_density" ? HeatConfig::Buoyancy::ReferenceDensity : HeatConfig::Buoyancy::None);
   h.reference_temperature = heat->real("reference_temperature", 0.0);
   h.initial_temperature = temperature_text(*heat, "initial_temperature", coordinate_names(c.dim));
+  h.initial_temperature_where = heat->where(heat->has("initial_temperature") ? "initial_temperature" : "reference_temperature");
   if (h.initial_temperature.empty()) h.initial_temperature = full_precision(h.reference_temperature);
   h.conduction_only = heat->boolean("conduction_only", false);
   const std::string cond = heat->choice("conduction", {"cleary_monaghan1999", "cleary_monaghan1999_corrected"}, std::string("cleary_monaghan1999"));
@@ -467,9 +547,10 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
           std::vector<std::string> vars = coordinate_names(c.dim);
           vars.push_back("t");
           w.temperature = temperature_text(t, "temperature", vars);
+          w.where = t.where("temperature");
         } else {
           w.kind = ThermalWallConfig::Kind::HeatFlux;
-          w.heat_flux = t.real("heat_flux");
+          w.heat_flux = t.real("heat_flux", {}, Range::between(-kLargest, kLargest));
         }
       } else {
         walls->fail(key, "must be \"adiabatic\", {temperature = ...} or {heat_flux = ...}");
@@ -491,6 +572,9 @@ void read_surface_tension(Table& itf, SimulationConfig& c, const std::vector<std
   c.surface_tension_model =
       model == "csf_morris2000" ? SurfaceTensionModel::CsfMorris2000 : SurfaceTensionModel::CapillaryStressHuAdams2006;
   c.normal_threshold = itf.real("normal_threshold", 0.01, {0.0, 1.0, true, false});
+  if (pairs.empty())
+    for (const char* k : {"surface_tension_model", "normal_threshold"})
+      if (itf.has(k)) itf.fail(k, "is used only with surface tension: add an [[interface.surface_tension]] table, or remove the key");
   for (Table t : pairs) {
     if (c.phases.size() < 2) t.fail("phases", "surface tension acts between phases: the case defines only one phase");
     const std::vector<std::string> ph = t.strings("phases", {}, names);
@@ -498,7 +582,7 @@ void read_surface_tension(Table& itf, SimulationConfig& c, const std::vector<std
     SurfaceTensionConfig st;
     st.phase_a = phase_index.at(ph[0]);
     st.phase_b = phase_index.at(ph[1]);
-    st.coefficient = t.real("coefficient", {}, Range::non_negative());
+    st.coefficient = t.real("coefficient", {}, Range::between(0.0, kLargest));
     if (!c.surface_tension.empty())
       t.fail("phases", "surface tension is supported for one phase pair; a second pair is given");
     if (c.phases.size() > 2)
@@ -647,6 +731,16 @@ SimulationConfig read_case(CaseDocument& doc) {
   for (Table ph : phase_tables) {
     PhaseConfig p;
     p.name = ph.string("name");
+    {
+      // The name heads columns of diagnostics.csv and the VTK files' per-phase arrays.
+      bool plain = !p.name.empty() && p.name.size() <= 64;
+      for (char ch : p.name)
+        plain = plain && ((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                          ch == '-' || ch == '.' || ch == '+');
+      if (!plain)
+        ph.fail("name", "'" + excerpt(p.name) + "': a phase name must be 1 to 64 letters, digits, '_', '-', '+' or '.' (it "
+                        "names columns of diagnostics.csv, e.g. centroid_y_<name>)");
+    }
     if (phase_index.count(p.name)) ph.fail("name", "phase '" + p.name + "' is defined twice");
     p.density = ph.real("density", {}, Range::positive());
     const bool dyn = ph.has("viscosity"), kin = ph.has("kinematic_viscosity");
@@ -700,7 +794,7 @@ SimulationConfig read_case(CaseDocument& doc) {
 
   // Interfaces between phases.
   if (auto itf = root.optional_table("interface")) {
-    c.interface_sharpness = itf->real("sharpness", 0.0, Range::non_negative());
+    c.interface_sharpness = itf->real("sharpness", 0.0, Range::between(0.0, kLargest));
     if (c.interface_sharpness > 0 && c.phases.size() < 2)
       itf->fail("sharpness", "the interface-sharpness force acts between phases: the case defines only one phase");
     c.sharpness_model = itf->choice("sharpness_model", {"grenier2009", "das_das2009"}, std::string("grenier2009")) == "grenier2009"
@@ -714,9 +808,10 @@ SimulationConfig read_case(CaseDocument& doc) {
   if (auto& bf = body_force) {
     c.gravity = bf->reals("gravity", n, std::vector<double>(n, 0.0));
     c.gravity_ramp_time = bf->real("ramp_time", 0.0, Range::non_negative());
-    const std::string start = bf->choice("initial_pressure", {"auto", "uniform", "hydrostatic"}, "auto");
-    if (start == "hydrostatic" && c.gravity_ramp_time > 0)
-      bf->fail("initial_pressure", "initial_pressure = \"hydrostatic\" starts with the full gravity: set ramp_time = 0");
+    const std::string start = bf->choice("initial_pressure", {"auto", "uniform", "hydrostatic", "equilibrium"}, "auto");
+    if ((start == "hydrostatic" || start == "equilibrium") && c.gravity_ramp_time > 0)
+      bf->fail("initial_pressure", "initial_pressure = \"" + start + "\" starts with the full gravity: set ramp_time = 0");
+    c.equilibrium_start = start == "equilibrium";
     // auto: hydrostatic when the full gravity acts from t = 0 along one axis that has walls
     // (a body force along a periodic axis drives a flow instead, as in Poiseuille flow).
     int axes = 0, axis = -1;
@@ -729,6 +824,18 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
+  if (c.equilibrium_start) {
+    // Tested with the weakly compressible scheme, isothermal or with heat but no buoyancy.
+    if (c.projection_scheme())
+      body_force->fail("initial_pressure", "initial_pressure = \"equilibrium\" sets the initial density of the weakly compressible "
+                                           "scheme; the projection schemes start at rho0: use \"auto\"");
+    if (c.heat.enabled && c.heat.buoyancy != HeatConfig::Buoyancy::None)
+      body_force->fail("initial_pressure", "initial_pressure = \"equilibrium\" is not available with heat.buoyancy (the weight "
+                                           "of a heated fluid): use \"hydrostatic\"");
+    int axes = 0;
+    for (double gd : c.gravity) axes += gd != 0;
+    if (axes > 1) body_force->fail("initial_pressure", "initial_pressure = \"equilibrium\" needs gravity along one coordinate axis, or none");
+  }
 
   // The difference form of the pressure term (physics/pressure/pressure_difference_monaghan1992.hpp).
   // With several phases it is the density-weighted term's difference form
@@ -740,6 +847,13 @@ SimulationConfig read_case(CaseDocument& doc) {
     if (c.projection_scheme())
       part.fail("pressure_term", "\"difference\" is a term of the weakly compressible scheme (scheme.name = \"wcsph\"); the "
                                  "projection schemes take \"hu_adams2006\" or \"density_weighted\"");
+    // Validated with several phases on isothermal flows without the sharpness force (docs/validation.md).
+    if (c.phases.size() > 1 && c.heat.enabled && c.heat.buoyancy != HeatConfig::Buoyancy::None)
+      part.fail("pressure_term", "\"difference\" with several phases has not been validated with thermal buoyancy "
+                                 "(heat.buoyancy): use \"density_weighted\" or \"hu_adams2006\"");
+    if (c.phases.size() > 1 && c.interface_sharpness > 0)
+      part.fail("pressure_term", "\"difference\" with several phases has not been validated with the interface-sharpness "
+                                 "force (interface.sharpness): use \"density_weighted\" or \"hu_adams2006\"");
   }
 
   if (c.viscous_term == ViscousTerm::FullStress && c.phases.size() < 2)
@@ -782,6 +896,12 @@ SimulationConfig read_case(CaseDocument& doc) {
   c.steady_tolerance = time.real("steady_tolerance", 0.0, Range::between(0.0, 1.0));
   // The window may stay in a case whose test is switched off (--set time.steady_tolerance=0).
   if (c.steady_tolerance > 0 || time.has("steady_window")) c.steady_window = time.real("steady_window", {}, Range::positive());
+  if (c.steady_tolerance > 0 && c.heat.enabled && c.heat.conduction_only)
+    time.fail("steady_tolerance", "tests the kinetic energy for a steady state; a conduction-only case has no flow: remove the key");
+  // The test compares the means of the last three windows.
+  if (c.steady_tolerance > 0 && 3 * c.steady_window > c.t_end)
+    time.fail("steady_window", num(c.steady_window) + " s: the steady-state test compares the last three windows, which "
+                               "time.end = " + num(c.t_end) + " s cannot hold; use at most time.end / 3");
   c.dt_max = time.real("max_dt", 0.0, Range::non_negative());
   c.max_steps = static_cast<long>(time.integer("max_steps", 0, Range::non_negative()));
   c.damping_until = time.real("damping_until", 0.0, Range::non_negative());
@@ -796,6 +916,17 @@ SimulationConfig read_case(CaseDocument& doc) {
       for (const char* f : {"temperature", "enthalpy", "heating_rate"})
         if (std::find(c.output_fields.begin(), c.output_fields.end(), f) != c.output_fields.end())
           out->fail("fields", std::string("'") + f + "' is written only with heat transfer: add a [heat] table");
+    auto listed = [&](const char* f) { return std::find(c.output_fields.begin(), c.output_fields.end(), f) != c.output_fields.end(); };
+    if (!c.has_surface_tension())
+      for (const char* f : {"colour", "interface_normal", "unit_normal", "curvature"})
+        if (listed(f))
+          out->fail("fields", std::string("'") + f + "' is computed only with surface tension" +
+                                  (c.surface_tension.empty() ? " (add an [[interface.surface_tension]] table)" : " (its coefficient is 0)") +
+                                  ": remove it from the list");
+    if (listed("gauge_potential") && c.scheme != SchemeKind::ProjectionGps)
+      out->fail("fields", "'gauge_potential' is computed only by scheme.name = \"isph_gps\": remove it from the list");
+    if (listed("density_rate") && c.density != DensityMethod::Continuity)
+      out->fail("fields", "'density_rate' is computed only with particles.density = \"continuity\": remove it from the list");
     c.diagnostics_interval = out->real("diagnostics_interval", 0.0, Range::non_negative());
     c.checkpoint_interval = out->real("checkpoint_interval", 0.0, Range::non_negative());
     c.checkpoint_wall_interval = out->real("checkpoint_wall_interval", 0.0, Range::non_negative());
@@ -811,7 +942,9 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   doc.check_all_used();
+  check_heat_magnitudes(c, heat, nondim, phase_tables);
   check_magnitudes(c, root, dom, eos, phase_tables, body_force);
+  check_wall_temperatures(c);
   check_run_length(c, time, out, part, phase_tables, body_force, has_spacing);
   check_memory(c, lattice, part, has_spacing);
   return c;

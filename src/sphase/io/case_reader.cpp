@@ -839,6 +839,17 @@ void Table::fail(std::string_view key, std::string_view message) const {
   throw Error(table_loc(s, e) + ": " + label(e.path) + ": " + std::string(message));
 }
 
+std::string Table::where(std::string_view key) const {
+  try {
+    fail(key, "");
+  } catch (const Error& e) {
+    std::string w = e.what();
+    if (w.size() >= 2 && w.compare(w.size() - 2, 2, ": ") == 0) w.resize(w.size() - 2);
+    return w;
+  }
+  return {};
+}
+
 double Table::real(std::string_view key, std::optional<double> default_value, Range range) {
   DocumentState& s = *state_;
   TableEntry& e = s.tables[id_];

@@ -146,6 +146,10 @@ class Table {
   /// table if the key is empty or absent.
   [[noreturn]] void fail(std::string_view key, std::string_view message) const;
 
+  /// Where fail(key, ...) would point, without the message: "case.toml:7:1: key 'time.end'"
+  /// (for errors found later, once the particles exist).
+  std::string where(std::string_view key) const;
+
   /// Dotted path of this table: "" (top level), "time", "region[2]", "phase.water".
   std::string path() const;
 

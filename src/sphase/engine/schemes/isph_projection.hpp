@@ -152,6 +152,12 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     const std::size_t n = f.size();
     s.update_lists();
     this->template run_passes<true>(s);  // a = a* (every force but the pressure)
+    // Heat: H^{n+1} = H^n + Δt dH/dt of these passes (explicit, at the time level of the
+    // explicit forces), T = H/c.
+    if (const auto heat = this->heat_kick(f, dt); heat.on) {
+      #pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) heat.kick(i);
+    }
     v_old_.assign(f.v.begin(), f.v.end());
     explicit_acceleration_max(s);
     if (gps_) {
