@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Hysing et al. (2009) test case 2 (density ratio 1000): circularity, centroid height and rise
 velocity of the bubble against the MooNMD reference, and the bubble's colour-0.5 contour at
-t = 1, 2, 3. The rise velocity is the time derivative of the gas centroid over 0.1 (as `sphase
-validate hysing_case2` checks it); the gas particles' mean velocity, which also carries the light
-gas's acoustic oscillation, is drawn thin and grey.
+t = 1, 2, 3. The rise velocity is the centroid's centred difference over the tank's acoustic
+period 2 L/c (as `sphase validate hysing_case2` checks it, the reference's centroid through the
+same window, dashed), and over 0.1 (thin); the gas particles' mean velocity, which also carries
+the bubble's breathing, is drawn thin and grey.
 
 Usage: hysing_case2.py DIR [BUBBLE_PHASE]            -> DIR/hysing_case2.png
        hysing_case2.py --out FILE LABEL=DIR ...       (several runs in one figure; phase "gas")
@@ -17,6 +18,18 @@ from _common import DPI, REFERENCE_DIR, fail, np, plt
 def rise_velocity(t, yc, half=0.05):
     m = (t - half >= t[0] - 1e-12) & (t + half <= t[-1] + 1e-12)
     return t[m], (np.interp(t[m] + half, t, yc) - np.interp(t[m] - half, t, yc)) / (2 * half)
+
+
+def acoustic_period(d):
+    """2 L / c of the run in d (its parameters.toml): the tank's lowest acoustic mode."""
+    import tomllib
+    try:
+        p = tomllib.loads((d / "parameters.toml").read_text())
+        g = p["body_force"]["gravity"]
+        axis = max(range(len(g)), key=lambda k: abs(g[k]))
+        return 2 * (p["domain"]["max"][axis] - p["domain"]["min"][axis]) / p["eos"]["sound_speed"]
+    except (OSError, KeyError, ValueError):
+        return None
 
 
 def contour_at(d, time):
@@ -74,7 +87,14 @@ def main():
         if len(runs) == 1:
             ax[2].plot(t, s["velocity_y_" + gas], "-", color="0.75", lw=0.5, label="gas particles' mean velocity")
         tv, vc = rise_velocity(t, yc)
-        ax[2].plot(tv, vc, "-", color=f"C{i}", lw=1.1, label=label + ": d y_c/dt")
+        ax[2].plot(tv, vc, "-", color=f"C{i}", lw=0.5, label=label + ": d y_c/dt over 0.1")
+        period = acoustic_period(d)
+        if period:
+            tv, vc = rise_velocity(t, yc, period / 2)
+            ax[2].plot(tv, vc, "-", color=f"C{i}", lw=1.4, label=label + f": over 2 L/c = {period:.3g}")
+            if i == 0:
+                tr, vr = rise_velocity(ref[:, 0], ref[:, 3], period / 2)
+                ax[2].plot(tr, vr, "k--", lw=1.0, label=f"reference over {period:.3g}")
         for j, time in enumerate((1.0, 2.0, 3.0)):
             c = contour_at(d, time)
             if c is None:

@@ -293,35 +293,57 @@ std::vector<Check> hysing_case2(const std::string& case_name, const fs::path& ou
   for (double t, z, c, y, v; in >> t >> z >> c >> y >> v;) { rt.push_back(t); rc.push_back(c); ry.push_back(y); rv.push_back(v); }
   const std::vector<double>& t = ours[0];
   SPHASE_REQUIRE(t.size() > 20, "too few diagnostics rows (" << t.size() << ")");
-  // Rise velocity: (y_c(t + 0.05) − y_c(t − 0.05)) / 0.1 where both are in the run.
-  const double half = 0.05;
-  std::vector<double> tv, vc;
-  for (double at : t)
-    if (at - half >= t.front() - 1e-12 && at + half <= t.back() + 1e-12) {
-      tv.push_back(at);
-      vc.push_back((interpolate(t, ours[2], at + half) - interpolate(t, ours[2], at - half)) / (2 * half));
-    }
+  // Rise velocity: the centroid's centred difference over a window T, (y_c(t + T/2) − y_c(t − T/2)) / T,
+  // the same for the reference's centroid series. The weakly compressible liquid rings in the
+  // tank's lowest acoustic mode (walls below and above: period 2 L / c, L the domain's height,
+  // 0.29 here), which rocks the bubble by about 1 % of its rise velocity; the reference's
+  // velocity is nearly flat around its maximum (0.2480-0.2501 over t = 0.65-0.85), so that 1 %
+  // moves the maximum anywhere in that range. A window of one acoustic period removes the mode;
+  // the 0.1 window is reported beside it.
+  int up_axis = 1;
+  for (int d = 0; d < cfg.dim; ++d)
+    if (cfg.gravity[static_cast<std::size_t>(d)] != 0) up_axis = d;
+  const double acoustic_period =
+      2 * (cfg.domain_max[static_cast<std::size_t>(up_axis)] - cfg.domain_min[static_cast<std::size_t>(up_axis)]) / cfg.sound_speed;
   const double first_window = 1.0;  // the reference's first maximum is at 0.73, its minimum after it at 1.45
+  struct Windowed {
+    std::vector<double> t, v;
+  };
+  auto windowed = [&](const std::vector<double>& tt, const std::vector<double>& y, double window) {
+    Windowed w;
+    const double half = window / 2;
+    for (double at = tt.front() + half; at + half <= tt.back() + 1e-12; at += 0.005) {
+      w.t.push_back(at);
+      w.v.push_back((interpolate(tt, y, at + half) - interpolate(tt, y, at - half)) / window);
+    }
+    return w;
+  };
   auto first_max = [&](const std::vector<double>& x, const std::vector<double>& y) {
     Extremum e{-1e300, 0};
     for (std::size_t k = 0; k < x.size(); ++k)
       if (x[k] <= first_window && y[k] > e.value) e = {y[k], x[k]};
     return e;
   };
-  const Extremum v_max = first_max(tv, vc), v_ref = first_max(rt, rv);
+  const Windowed ours_w = windowed(t, ours[2], acoustic_period), ref_w = windowed(rt, ry, acoustic_period);
+  const Windowed ours_s = windowed(t, ours[2], 0.1), ref_s = windowed(rt, ry, 0.1);
+  const Extremum v_max = first_max(ours_w.t, ours_w.v), v_ref = first_max(ref_w.t, ref_w.v);
+  const Extremum v_short = first_max(ours_s.t, ours_s.v), v_short_ref = first_max(ref_s.t, ref_s.v);
   const Extremum v_raw = first_max(t, ours[3]);
   std::printf("%s: %zu fluid particles (dx = %.5g), %.3g fluid particle-steps/s, %ld steps, %.3g s; bubble phase '%s'\n",
               case_name.c_str(), rr.fluid_particles, cfg.dx, rr.particle_steps_per_second, rr.steps, rr.wall_seconds, gas.c_str());
-  std::printf("%s: first max of the rise velocity (d y_c/dt over 0.1, t <= %.3g) %.4f at t = %.3g (reference %.4f at %.3g); the gas "
-              "particles' mean velocity, with its acoustic oscillation, peaks at %.4f (t = %.3g) (reported)\n",
-              case_name.c_str(), first_window, v_max.value, v_max.time, v_ref.value, v_ref.time, v_raw.value, v_raw.time);
+  std::printf("%s: first max of the rise velocity (d y_c/dt over the acoustic period 2 L/c = %.4g, t <= %.3g) %.4f at t = %.3g "
+              "(reference, the same window: %.4f at %.3g)\n",
+              case_name.c_str(), acoustic_period, first_window, v_max.value, v_max.time, v_ref.value, v_ref.time);
+  std::printf("%s: over 0.1 instead: %.4f at t = %.3g (reference %.4f at %.3g); the gas particles' mean velocity peaks at %.4f "
+              "(t = %.3g) (reported)\n",
+              case_name.c_str(), v_short.value, v_short.time, v_short_ref.value, v_short_ref.time, v_raw.value, v_raw.time);
   std::vector<Check> checks{{"first_max_rise_velocity", v_max.value, v_ref.value, 0.03, true},
                             {"time_of_first_max_rise_velocity", v_max.time, v_ref.time, 0.05, true}};
   for (double at : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
     if (at <= t.back() + 1e-9)
       std::printf("%s: t = %.2f: circularity %.4f (reference %.4f), centroid y %.4f (%.4f), rise velocity %.4f (%.4f)\n",
                   case_name.c_str(), at, interpolate(t, ours[1], at), interpolate(rt, rc, at), interpolate(t, ours[2], at), interpolate(rt, ry, at),
-                  at + half <= t.back() ? interpolate(tv, vc, at) : std::nan(""), interpolate(rt, rv, at));
+                  at + 0.05 <= t.back() ? interpolate(ours_s.t, ours_s.v, at) : std::nan(""), interpolate(rt, rv, at));
   if (t.back() >= 1.25 - 1e-9) checks.push_back({"circularity_at_t1.25", interpolate(t, ours[1], 1.25), interpolate(rt, rc, 1.25), 0.03, true});
   if (t.back() >= 3 - 1e-9) checks.push_back({"centroid_y_at_t3", interpolate(t, ours[2], 3.0), interpolate(rt, ry, 3.0), 0.03, true});
   const fs::path py = fs::path(SPHASE_SOURCE_DIR) / "validation" / "plots" / "hysing_case2.py";
