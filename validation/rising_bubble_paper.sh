@@ -9,4 +9,9 @@ for n in ${RES:-60 120 240}; do
   $S validate rising_bubble_paper --overwrite --output "$out/$tag" --set particles.resolution=$n || status=$?
   cp "$out/$tag/rising_bubble_paper.png" "docs/validation/$tag.png" || status=$?
 done
+# The outlines against Sussman et al. (1994) at t = 2.8, 4.0, 4.8, 6.0 (targets at 120 x 200
+# and finer: mean distance below 2 spacings up to t = 4, the top within 2 %).
+runs=()
+for n in ${RES:-60 120 240}; do runs+=("${n}x$((n * 5 / 3))=$out/rising_bubble_paper_$n"); done
+$PY validation/plots/sussman_outlines.py --plot docs/validation/rising_bubble_paper_sussman.png "${runs[@]}" || status=$?
 exit $status
