@@ -93,9 +93,9 @@ sphase_add_validation_with(hysing_case1_160_h3dx hysing_case1 3600 slow --set pa
 # The 2-D drop oscillating in its mode n = 2 at 160 x 160 against the viscous normal mode
 # (about 140 s on one thread): period and decay rate.
 sphase_add_validation(oscillating_drop 900 validation)
-# Hysing et al. (2009) test case 2, density ratio 1000, at 1/40 (about 3.5 min on one thread): the
-# time of the first velocity maximum misses its 5 % (docs/validation.md).
-sphase_add_validation(hysing_case2 1200 slow)
+# Hysing et al. (2009) test case 2, density ratio 1000, at 1/40 (3.5 min on one thread): the first
+# velocity maximum and its time, circularity and centroid against MooNMD (docs/validation.md).
+sphase_add_validation(hysing_case2 1200 validation)
 # The paper's air bubble in water at half its resolution, 60 x 100 (about 70 s on one thread).
 sphase_add_validation_with(rising_bubble_paper_60 rising_bubble_paper 900 validation --set particles.resolution=60)
 
