@@ -797,6 +797,11 @@ SimulationConfig read_case(CaseDocument& doc) {
     c.interface_sharpness = itf->real("sharpness", 0.0, Range::between(0.0, kLargest));
     if (c.interface_sharpness > 0 && c.phases.size() < 2)
       itf->fail("sharpness", "the interface-sharpness force acts between phases: the case defines only one phase");
+    // Not validated with a projection scheme: the paper's bubble with isph_gps and eps = 0.01 is
+    // unstable within 8 steps (docs/validation.md).
+    if (c.interface_sharpness > 0 && c.projection_scheme())
+      itf->fail("sharpness", "the interface-sharpness force has not been validated with the projection schemes (the paper's "
+                             "bubble with scheme.name = \"isph_gps\" goes unstable within 8 steps): remove it or use scheme.name = \"wcsph\"");
     c.sharpness_model = itf->choice("sharpness_model", {"grenier2009", "das_das2009"}, std::string("grenier2009")) == "grenier2009"
                             ? SimulationConfig::SharpnessModel::Grenier2009
                             : SimulationConfig::SharpnessModel::DasDas2009;
