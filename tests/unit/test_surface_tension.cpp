@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "sphase/engine/solver.hpp"
@@ -268,4 +269,28 @@ TEST(NoPenetrationDasDas2009, TwoParticlesByHand) {
   Solver2 same_none(c, fl, {});
   EXPECT_EQ(same.fluid().a[0][0], same_none.fluid().a[0][0]);
   EXPECT_EQ(same.fluid().a[0][1], same_none.fluid().a[0][1]);
+}
+
+// body_force.initial_pressure = "equilibrium" through the solver: its surface-tension pair and
+// periodic axes reach the start, and the drop's particles begin at p_bg + σ/R (R of the drop's
+// lattice area), the rest at p_bg, once the first evaluation has recomputed ρ by summation and
+// p from the EOS.
+TEST(LaplaceEquilibriumStart, DropStartsAtItsLaplaceJumpInTheSolver) {
+  const double dx = 0.025, sigma = 2.0;
+  SimulationConfig c = periodic_with_tension(dx, sigma);
+  c.equilibrium_start = true;
+  c.t_end = 1;
+  const auto fl = lattice(dx, 40, [](const Vec<2>& x) { return std::hypot(x[0] - 0.5, x[1] - 0.5) < 0.2; });
+  std::size_t n_drop = 0;
+  for (auto ph : fl.phase) n_drop += ph == 0;
+  const double radius = std::sqrt(static_cast<double>(n_drop) * dx * dx / std::numbers::pi);
+  Solver2 s(c, fl, {});
+  const auto& f = s.fluid();
+  const double pb = c.background_pressure, jump = sigma / radius;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    EXPECT_NEAR(f.p[i], f.phase[i] == 0 ? pb + jump : pb, 1e-9 * (pb + jump)) << "phase " << f.phase[i];
+  // Without the key the same lattice starts at p_bg everywhere.
+  c.equilibrium_start = false;
+  Solver2 u(c, fl, {});
+  for (std::size_t i = 0; i < u.fluid().size(); ++i) EXPECT_NEAR(u.fluid().p[i], pb, 1e-9 * pb);
 }

@@ -98,7 +98,10 @@ std::vector<Real> laplace_equilibrium_densities(const std::vector<Vec<D>>& x, co
   // Connected components of one phase (union-find).
   std::vector<std::size_t> root(n);
   std::iota(root.begin(), root.end(), std::size_t{0});
-  std::function<std::size_t(std::size_t)> find = [&](std::size_t i) { return root[i] == i ? i : root[i] = find(root[i]); };
+  auto find = [&](std::size_t i) {  // iterative with path halving: a lattice row can make a chain as long as the lattice
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
   for (std::size_t i = 0; i < n; ++i)
     neighbours(i, [&](long j) {
       if (j >= 0 && phase[static_cast<std::size_t>(j)] == phase[i]) root[find(i)] = find(static_cast<std::size_t>(j));
@@ -152,7 +155,10 @@ std::vector<Real> laplace_equilibrium_densities(const std::vector<Vec<D>>& x, co
   std::vector<int> depth(nb, 0), outer(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     int o = static_cast<int>(b), k = 0;
-    while (parent[static_cast<std::size_t>(o)] >= 0) { o = parent[static_cast<std::size_t>(o)]; ++k; }
+    while (parent[static_cast<std::size_t>(o)] >= 0) {
+      o = parent[static_cast<std::size_t>(o)];
+      SPHASE_REQUIRE(++k <= static_cast<int>(nb), "internal: enclosed bodies that enclose each other");
+    }
     depth[b] = k;
     outer[b] = o;
   }

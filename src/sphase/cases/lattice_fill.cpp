@@ -6,6 +6,7 @@
 
 #include "sphase/cases/expression.hpp"
 #include "sphase/core/error.hpp"
+#include "sphase/core/text.hpp"
 #include "sphase/core/stop_signal.hpp"
 
 namespace sphase::cases {
@@ -145,7 +146,7 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
         const double t = evaluate_at<D>(*temperature, x);
         if (!(std::abs(t) <= 1e100)) {
           std::ostringstream os;
-          os << *where << ": expression '" << (text->size() > 60 ? text->substr(0, 57) + "..." : *text) << "' is ";
+          os << *where << ": expression '" << excerpt(*text) << "' is ";
           if (std::isfinite(t)) os << t << ", beyond 1e100 K,";
           else os << (std::isnan(t) ? "nan" : "inf");
           os << " at the particle x = " << x[0];
