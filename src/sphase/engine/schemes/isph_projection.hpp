@@ -136,7 +136,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   /// divergence-free (∇·(∇p/ρ) = ∇·a*), and the accelerations, at the current positions.
   void evaluate(System& s) {
     s.update_lists();
-    this->template run_passes<true>(s);
+    this->run_passes(s);
     explicit_acceleration_max(s);
     FluidSet<D>& f = s.fluid;
     // The "velocity" whose divergence the pressure removes is the acceleration a* itself.
@@ -151,7 +151,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     FluidSet<D>& f = s.fluid;
     const std::size_t n = f.size();
     s.update_lists();
-    this->template run_passes<true>(s);  // a = a* (every force but the pressure)
+    this->run_passes(s);  // a = a* (every force but the pressure)
     // Heat: H^{n+1} = H^n + Δt dH/dt of these passes (explicit, at the time level of the
     // explicit forces), T = H/c.
     if (const auto heat = this->heat_kick(f, dt); heat.on) {

@@ -9,26 +9,30 @@
 //             density (physics/viscosity/viscosity_jump_stress.hpp), added in the force finish]
 //   walls     wall pressure and ghost velocity (Adami, Hu & Adams 2012), per phase
 //   [gradient ∇T for the corrected conduction, over the kept pairs]
-//   forces    pressure (eq. 15, density-weighted, or the difference form), viscous (eq. 16)
-//             [, sharpness (eq. 29 or 30)]
-//             [, surface tension: CSF (eq. 28) or the capillary stress of Hu & Adams 2006]
-//             [, heat conduction (eq. 19, or corrected)] [, particle shifting's gradients (Lind et al. 2012)]
-//             over the kept pairs → a = F/m + g (− settling damping) [× Boussinesq factor],
-//             dH/dt = Q/m
+//   forces    the core pass: pressure (eq. 15, density-weighted, or the difference form) and
+//             viscous (eq. 16) fused → a = F/m + g (− settling damping) [× buoyancy factor]
+//             [sharpness (eq. 29 or 30): a pass of its own, a += F/m]
+//             [surface tension: CSF (eq. 28, per particle) or the capillary stress of Hu &
+//             Adams 2006: a pass of its own, a += F/m]
+//             [heat conduction (eq. 19, or corrected): a pass of its own, dH/dt = Q/m]
+//             [particle shifting's gradients (Lind et al. 2012): a pass of its own]
+//             all over the pairs the density pass kept (continuity: the lists)
 // With heat transfer the specific enthalpy H is kicked with the velocity (T = H/c); the
 // non-Boussinesq form (Szewc et al. 2011) enters the equation of state instead of the body
 // force. A conduction-only case (solids) keeps the particles still and runs the density, wall
 // and conduction passes only.
 // Integrator: kick–drift–kick velocity Verlet with one force evaluation per step (second
 // order) [; with shifting the drift adds the shift δr = −A h U Δt ∇C and carries u along
-// with it; each particle keeps its heat], adaptive step from the acoustic CFL, viscous, body-force and capillary limits. Run-time
-// choices (density form, pressure form, sharpness on/off, surface tension on/off) select the
-// compiled passes once per evaluation; the loops never branch on them (the full viscous
-// stress is one run-time test per particle in the force finish).
+// with it; each particle keeps its heat], adaptive step from the acoustic CFL, viscous,
+// body-force and capillary limits. The case's choices make the plan of passes once, when the
+// scheme is built (force_plan, for_each_force_pass); each pass is compiled once, so the
+// compiled passes grow with the number of options, not with their combinations. The pair
+// loops never branch on the choices (the finishes test the plan once per particle).
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -144,7 +148,8 @@ class WcsphHuAdams2006 {
   struct HaloFields { FieldMask fluid = 0, walls = 0; };
   static std::vector<HaloFields> halo_fields(const SimulationConfig& cfg) {
     using namespace fluid_field;
-    const bool continuity = cfg.density == DensityMethod::Continuity;
+    const ForcePlan plan = force_plan(cfg);
+    const bool continuity = !plan.kept;
     FieldMask changed = FieldList<x, v>::mask | (continuity ? FieldList<rho, drho>::mask : 0) |
                         (cfg.heat.enabled ? FieldList<T, H>::mask : 0);
     FieldMask changed_walls = 0;
@@ -154,20 +159,24 @@ class WcsphHuAdams2006 {
       changed |= writes;
       changed_walls |= wall_writes;
     };
-    const bool tension = cfg.has_surface_tension();
+    const bool tension = plan.tension != TensionForm::None;
     pass(continuity ? FieldMask{0} : NumberDensity::reads::mask | (tension ? Colour::reads::mask : 0), 0,
          continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask | (tension ? FieldList<colour>::mask : 0), 0);
-    if (corrected_conduction(cfg)) pass(TemperatureGradient::reads::mask, 0, FieldList<grad_T>::mask, 0);
+    if (plan.heat == HeatForm::Corrected) pass(TemperatureGradient::reads::mask, 0, FieldList<grad_T>::mask, 0);
     if (tension) {
       pass(Normal::reads::mask, 0, FieldList<normal, unit_normal>::mask, 0);
-      if (cfg.surface_tension_model == SurfaceTensionModel::CsfMorris2000)
-        pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
+      if (plan.tension == TensionForm::Csf) pass(Curvature::reads::mask, 0, FieldList<curvature>::mask, 0);
     }
-    if (cfg.viscous_term == ViscousTerm::FullStress) pass(JumpGradient::reads::mask, 0, FieldList<viscous_jump>::mask, 0);
+    if (plan.full_stress) pass(JumpGradient::reads::mask, 0, FieldList<viscous_jump>::mask, 0);
     pass(cfg.heat.enabled ? WallExtrapolationThermal::reads::mask : WallExtrapolation::reads::mask, 0, 0,
          FieldList<wall_field::p, wall_field::v_ghost>::mask);
-    const HaloFields force = force_reads(cfg);
-    pass(force.fluid, force.walls, FieldList<a>::mask, 0);
+    for_each_force_pass(plan, [&]<Pairs, Pairs, class First, class... Rest>() {
+      const FieldMask writes = std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected> ? FieldList<dHdt>::mask
+                               : std::is_same_v<First, Shifting> || std::is_same_v<First, ShiftingInterfaces> ? FieldList<shift, shift_dv>::mask
+                                                                                                               : FieldList<a>::mask;
+      pass((First::reads::mask | ... | Rest::reads::mask),
+           (detail::WallReadsOf<First>::type::mask | ... | detail::WallReadsOf<Rest>::type::mask), writes, 0);
+    });
     return out;
   }
 
@@ -188,7 +197,7 @@ class WcsphHuAdams2006 {
     gravity_.ramp_time = cfg.gravity_ramp_time;
     w_self_ = kernel.value(0);
     viscous_volume_scale_ = lattice_kernel_sum<D>(kernel, cfg.dx);  // physics/viscosity/viscous_hu_adams2006.hpp
-    full_stress_ = cfg.viscous_term == ViscousTerm::FullStress;
+    plan_ = force_plan(cfg);
     if (cfg.has_surface_tension()) {
       const SurfaceTensionConfig& st = cfg.surface_tension.front();
       sigma_ = st.coefficient;
@@ -247,102 +256,108 @@ class WcsphHuAdams2006 {
     run_passes(s);
   }
 
-  /// Fluid and wall fields read by the force pass the case selects.
-  static HaloFields force_reads(const SimulationConfig& cfg) {
-    HaloFields r;
-    with_force_terms(cfg, [&]<Pairs, class... T>() {
-      r.fluid = (FieldMask{0} | ... | T::reads::mask);
-      r.walls = (FieldMask{0} | ... | detail::WallReadsOf<T>::type::mask);
-    });
-    return r;
-  }
+  /// The force passes a case runs, chosen once from the case when the scheme is built (run
+  /// time, never per particle or pair). Every flow case has the core pass: its pressure form
+  /// and the viscous term fused into one traversal (the pair geometry is shared, and every
+  /// benchmark case runs this pass alone). Each optional family is a pass of its own over the
+  /// same pairs, compiled once: the number of compiled force passes is the sum of the options,
+  /// not the product of their combinations (docs/architecture.md).
+  enum class PressureForm : std::uint8_t { Projection, HuAdams, Weighted, Difference };  // Projection: the scheme's own
+  enum class SharpnessForm : std::uint8_t { None, Grenier, Das };
+  enum class TensionForm : std::uint8_t { None, Csf, Stress };
+  enum class HeatForm : std::uint8_t { None, Conduction, Corrected };
+  enum class ShiftForm : std::uint8_t { None, Plain, Interfaces };
+  struct ForcePlan {
+    bool flow = true;   // false: conduction only (solids), no force passes
+    bool kept = true;   // fluid pairs kept by the density pass (summation), else the lists (continuity)
+    bool full_stress = false;  // the viscosity-jump gradients before the forces
+    PressureForm pressure = PressureForm::HuAdams;
+    SharpnessForm sharpness = SharpnessForm::None;
+    TensionForm tension = TensionForm::None;
+    HeatForm heat = HeatForm::None;
+    ShiftForm shift = ShiftForm::None;
+  };
 
-  /// Calls f.template operator()<Src, Terms...>() with the force pass the case selects: the
-  /// pairs it runs over (kept by the density pass, or the lists with the continuity form) and
-  /// its terms. One compiled pass per combination; the choice is made here, once per step.
-  /// Surface tension (summation only) adds its term after the sharpness term (the CSF force
-  /// or the capillary stress); its presence in the list also selects the colour, normal [and
-  /// curvature] passes (evaluate_with). Heat conduction comes last. A conduction-only case
-  /// (solids) has Conduction alone.
   /// The corrected conduction (one phase and number-density summation, io/case_config.cpp):
-  /// its temperature gradient is a pass over the density pass's kept pairs, before the force pass.
+  /// its temperature gradient is a pass over the density pass's kept pairs, before the forces.
   static bool corrected_conduction(const SimulationConfig& cfg) {
     return cfg.heat.enabled && !cfg.heat.conduction_only && cfg.heat.conduction == HeatConfig::Conduction::ClearyMonaghan1999Corrected;
   }
 
-  template <class F>
-  static void with_force_terms(const SimulationConfig& cfg, F&& f) {
-    const bool sharp = cfg.interface_sharpness > 0;
-    const bool heat = cfg.heat.enabled;
-    if (heat && cfg.heat.conduction_only) {
-      if (cfg.density == DensityMethod::Summation) f.template operator()<Pairs::Kept, Conduction>();
-      else f.template operator()<Pairs::List, Conduction>();
-      return;
-    }
-    const bool tension = cfg.has_surface_tension();
-    const bool stress = cfg.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006;
-    // Shifting: with the number-density summation only (io/case_config.cpp), so over the
-    // kept pairs, after every other term; with its interface sum where there are two or more
-    // phases (a single-phase pass has only the pressure and viscous terms).
-    const bool shift = cfg.shifting == ShiftingKind::Fickian;
+  static ForcePlan force_plan(const SimulationConfig& cfg) {
+    ForcePlan p;
+    p.kept = cfg.density == DensityMethod::Summation;
     const bool interfaces = cfg.phases.size() > 1;
-    // The corrected conduction (one phase, io/case_config.cpp) after the pressure and viscous terms only.
-    const bool corrected = corrected_conduction(cfg);
-    auto with_heat = [&]<Pairs Src, class... T>() {
-      if constexpr (sizeof...(T) == 2 && Src == Pairs::Kept) {
-        if (corrected && !interfaces) {
-          if (shift) f.template operator()<Src, T..., ConductionCorrected, Shifting>();
-          else f.template operator()<Src, T..., ConductionCorrected>();
-          return;
-        }
-      }
-      SPHASE_REQUIRE(!corrected, "internal: the corrected conduction with more than the pressure and viscous terms");
-      if constexpr (Src == Pairs::Kept) {
-        if (shift) {
-          if constexpr (sizeof...(T) == 2) {
-            if (!interfaces) {
-              if (heat) f.template operator()<Src, T..., Conduction, Shifting>();
-              else f.template operator()<Src, T..., Shifting>();
-              return;
-            }
-          }
-          if (heat) f.template operator()<Src, T..., Conduction, ShiftingInterfaces>();
-          else f.template operator()<Src, T..., ShiftingInterfaces>();
-          return;
-        }
-      }
-      SPHASE_REQUIRE(!shift, "internal: particle shifting with the continuity form");
-      if (heat) f.template operator()<Src, T..., Conduction>();
-      else f.template operator()<Src, T...>();
-    };
-    auto with_tension = [&]<Pairs Src, class PressureT, class... Sharp>() {
-      if constexpr (Src == Pairs::Kept) {
-        if (tension) {
-          if (stress) with_heat.template operator()<Src, PressureT, Viscous, Sharp..., CapillaryStress>();
-          else with_heat.template operator()<Src, PressureT, Viscous, Sharp..., SurfaceTension>();
-          return;
-        }
-      }
-      with_heat.template operator()<Src, PressureT, Viscous, Sharp...>();
-    };
-    const bool das = cfg.sharpness_model == SimulationConfig::SharpnessModel::DasDas2009;
-    auto with_sharpness = [&]<Pairs Src, class PressureT>() {
-      if (sharp && das) with_tension.template operator()<Src, PressureT, NoPenetration>();
-      else if (sharp) with_tension.template operator()<Src, PressureT, Sharpness>();
-      else with_tension.template operator()<Src, PressureT>();
-    };
-    auto with_pressure = [&]<Pairs Src>() {
-      // The difference form: with one phase Monaghan's, without interface terms; with several
-      // the density-weighted term in its difference form (a run-time flag of that term).
-      if (cfg.pressure_term == PressureTerm::Difference && !interfaces) with_heat.template operator()<Src, PressureDifference, Viscous>();
-      else if (cfg.pressure_term == PressureTerm::Difference) with_sharpness.template operator()<Src, PressureWeighted>();
-      else if (cfg.pressure_term == PressureTerm::DensityWeighted) with_sharpness.template operator()<Src, PressureWeighted>();
-      else with_sharpness.template operator()<Src, Pressure>();
-    };
-    if (cfg.density == DensityMethod::Summation) with_pressure.template operator()<Pairs::Kept>();
-    else with_pressure.template operator()<Pairs::List>();
+    if (cfg.heat.enabled) p.heat = corrected_conduction(cfg) ? HeatForm::Corrected : HeatForm::Conduction;
+    if (cfg.heat.enabled && cfg.heat.conduction_only) {
+      p.flow = false;
+      return p;
+    }
+    p.full_stress = cfg.viscous_term == ViscousTerm::FullStress && p.kept;
+    // The difference form: with one phase Monaghan's (no interface terms); with several the
+    // density-weighted term in its difference form (a run-time flag of that term).
+    const bool monaghan = cfg.pressure_term == PressureTerm::Difference && !interfaces;
+    if (cfg.projection_scheme()) p.pressure = PressureForm::Projection;
+    else if (monaghan) p.pressure = PressureForm::Difference;
+    else if (cfg.pressure_term != PressureTerm::HuAdams2006) p.pressure = PressureForm::Weighted;
+    if (!monaghan && cfg.interface_sharpness > 0)
+      p.sharpness = cfg.sharpness_model == SimulationConfig::SharpnessModel::DasDas2009 ? SharpnessForm::Das : SharpnessForm::Grenier;
+    // Surface tension with the summation density only (its colour joins the density pass).
+    if (!monaghan && p.kept && cfg.has_surface_tension())
+      p.tension = cfg.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006 ? TensionForm::Stress : TensionForm::Csf;
+    if (cfg.shifting == ShiftingKind::Fickian) p.shift = interfaces ? ShiftForm::Interfaces : ShiftForm::Plain;
+    // Refused in io/case_config.cpp; a plan that reaches here otherwise is a bug.
+    SPHASE_REQUIRE(p.shift == ShiftForm::None || (p.kept && p.pressure != PressureForm::Projection),
+                   "internal: particle shifting with the continuity form or a projection scheme");
+    SPHASE_REQUIRE(p.heat != HeatForm::Corrected || (p.kept && !interfaces), "internal: the corrected conduction with several phases");
+    return p;
   }
 
+  /// Calls f.template operator()<FluidPairs, WallPairs, Terms...>() for each force pass of the
+  /// plan, in the order they run: the one list from which the passes' fields, halo fields,
+  /// runs and pair counts all follow. A pass adds to a, dH/dt or the shift fields (its
+  /// finish, run_force_pass).
+  template <class F>
+  static void for_each_force_pass(const ForcePlan& p, F&& f) {
+    constexpr Pairs K = Pairs::Kept, L = Pairs::List, N = Pairs::None;
+    if (p.flow) {
+      auto core = [&]<class... T>() {
+        if (p.kept) f.template operator()<K, K, T...>();
+        else f.template operator()<L, K, T...>();
+      };
+      switch (p.pressure) {
+        case PressureForm::Projection: f.template operator()<K, K, Viscous>(); break;
+        case PressureForm::HuAdams: core.template operator()<Pressure, Viscous>(); break;
+        case PressureForm::Weighted: core.template operator()<PressureWeighted, Viscous>(); break;
+        case PressureForm::Difference: core.template operator()<PressureDifference, Viscous>(); break;
+      }
+      auto fluid_only = [&]<class T>() {
+        if (p.kept) f.template operator()<K, N, T>();
+        else f.template operator()<L, N, T>();
+      };
+      if (p.sharpness == SharpnessForm::Grenier) fluid_only.template operator()<Sharpness>();
+      if (p.sharpness == SharpnessForm::Das) fluid_only.template operator()<NoPenetration>();
+      if (p.tension == TensionForm::Csf) f.template operator()<N, N, SurfaceTension>();  // per particle: self only
+      if (p.tension == TensionForm::Stress) f.template operator()<K, N, CapillaryStress>();
+    }
+    if (p.heat == HeatForm::Conduction) {
+      if (p.kept) f.template operator()<K, K, Conduction>();
+      else f.template operator()<L, K, Conduction>();
+    }
+    if (p.heat == HeatForm::Corrected) f.template operator()<K, K, ConductionCorrected>();
+    if (p.shift == ShiftForm::Plain) f.template operator()<K, K, Shifting>();
+    if (p.shift == ShiftForm::Interfaces) f.template operator()<K, K, ShiftingInterfaces>();
+  }
+
+  /// Fluid and wall fields read by the force passes the case selects.
+  static HaloFields force_reads(const SimulationConfig& cfg) {
+    HaloFields r;
+    for_each_force_pass(force_plan(cfg), [&]<Pairs, Pairs, class... T>() {
+      r.fluid |= (FieldMask{0} | ... | T::reads::mask);
+      r.walls |= (FieldMask{0} | ... | detail::WallReadsOf<T>::type::mask);
+    });
+    return r;
+  }
   /// Advances `s` by one step of size s.dt (Störmer–Verlet):
   ///   u½ = uⁿ + ½Δt aⁿ;  xⁿ⁺¹ = xⁿ + Δt u½;  [continuity: ρⁿ⁺¹ = ρⁿ + Δt D(xⁿ, u½)];
   ///   aⁿ⁺¹ = a(xⁿ⁺¹, ρⁿ⁺¹, u½);  uⁿ⁺¹ = u½ + ½Δt aⁿ⁺¹.
@@ -482,28 +497,212 @@ class WcsphHuAdams2006 {
     };
   }
 
-  // The passes at the current positions. Projection: without the equation of state and the
-  // pressure term (a projection scheme solves for the pressure and applies it itself); the
-  // force pass then gives the acceleration of every other force.
-  template <bool Projection = false>
+  // The passes before the forces.
+  struct FrontPasses {
+    DensityPass density;
+    ColourDensityPass colour_density;
+    StatePass state;
+    TemperatureGradientPass temperature_gradient;
+    NormalPass normal;
+    CurvaturePass curvature;
+    JumpGradientPass jump;
+    WallPass wall;
+    WallScatterPass<D, WallExtrapolationThermal> thermal_wall;
+  };
+
+  // What every pass of one evaluation shares.
+  struct EvalInputs {
+    VecD body;
+    Real damping = 0, p_bg = 0;
+    std::size_t nph = 1;
+    bool heat = false, flow = true;
+    bool pressure = true;  // the equation of state in the density pass (not in a projection scheme)
+    bool split = false;    // non-Boussinesq without the weight: the factor 1 − ρ0/ρ on g
+  };
+
+  // The passes at the current positions, in one parallel region: the density pass [, the
+  // interface and gradient passes], the walls, then the force passes of the plan. A
+  // projection scheme's plan has no equation of state and no pressure term (the scheme solves
+  // for the pressure and applies it itself): the force passes then give the acceleration of
+  // every other force. A conduction-only case runs the density, wall and conduction passes.
   void run_passes(System& s) {
-    if (s.cfg.heat.enabled) {
+    const ForcePlan& plan = plan_;
+    const bool heat = s.cfg.heat.enabled;
+    if (heat) {
       exchange_t_.resize(s.walls.size());
       exchange_.resize(s.walls.size());
       set_wall_temperatures(s, s.time);
     }
-    with_force_terms(s.cfg, [&]<Pairs ForceSrc, class First, class... ForceTerms>() {
-      if constexpr (std::is_same_v<First, Conduction>) evaluate_conduction<ForceSrc>(s);
-      else if constexpr (Projection) {
-        // The pressure term (either) is the projection's own (engine/schemes/isph_projection.hpp).
-        if constexpr ((std::is_same_v<First, Pressure> || std::is_same_v<First, PressureWeighted>) && !has_shifting<ForceTerms...>)
-          evaluate_with<ForceSrc, true, ForceTerms...>(s);
-      } else {
-        evaluate_with<ForceSrc, false, First, ForceTerms...>(s);
-      }
-    });
+    const auto ctx = s.pair_context();
+    const std::size_t nph = eos_.size(), nw = s.walls.size();
+    const bool tension = plan.tension != TensionForm::None;
+    FrontPasses& fp = front_;
+    if (!plan.kept) fp.state.prepare(ctx);
+    else if (tension) fp.colour_density.prepare(ctx);
+    else fp.density.prepare(ctx);
+    if (tension) fp.normal.prepare(ctx);
+    if (plan.tension == TensionForm::Csf) fp.curvature.prepare(ctx);
+    if (plan.full_stress) fp.jump.prepare(ctx);
+    if (plan.heat == HeatForm::Corrected) fp.temperature_gradient.prepare(ctx);
+    const std::size_t slots = plan.flow && nph > 1 ? nph + 1 : 1;
+    if (heat) fp.thermal_wall.prepare(nw, slots);
+    else fp.wall.prepare(nw, slots);
+    force_pairs_.store(0, std::memory_order_relaxed);
+    wall_phase_pressure_.resize(nw * nph);
+
+    EvalInputs in;
+    in.body = gravity_.at(s.time);
+    in.damping = s.time < s.cfg.damping_until ? s.cfg.damping_rate : 0;  // settling only
+    in.p_bg = s.cfg.background_pressure;
+    in.nph = nph;
+    in.heat = heat;
+    in.flow = plan.flow;
+    in.pressure = plan.flow && plan.pressure != PressureForm::Projection;
+    in.split = reference_density_ && !s.cfg.heat.weight;
+    #pragma omp parallel
+    {
+      density_stage(s, ctx, in);
+      wall_stage(s, ctx, in);
+      for_each_force_pass(plan, [&]<Pairs A, Pairs B, class... T>() { run_force_pass<A, B, T...>(s, ctx, in); });
+    }
+    s.pairs = !plan.kept ? fp.state.pairs() : tension ? fp.colour_density.pairs() : fp.density.pairs();
+    if (tension) s.pairs += fp.normal.pairs();
+    if (plan.tension == TensionForm::Csf) s.pairs += fp.curvature.pairs();
+    if (plan.full_stress) s.pairs += fp.jump.pairs();
+    if (plan.heat == HeatForm::Corrected) s.pairs += fp.temperature_gradient.pairs();
+    s.pairs += heat ? fp.thermal_wall.pairs() : fp.wall.pairs();
+    s.pairs += force_pairs_.load(std::memory_order_relaxed);
   }
 
+  // Density (number-density summation, or the continuity form's V = m/ρ), pressure from the
+  // equation of state [, colour, normals and curvature] [, ∇T] [, the viscosity-jump force
+  // density]. Called by every thread of the passes' parallel region.
+  void density_stage(System& s, const PairLoopContext<D, Kernel>& ctx, const EvalInputs& in) {
+    FluidSet<D>& f = s.fluid;
+    const TaitEos* eos = eos_.data();
+    const ForcePlan& plan = plan_;
+    if (!plan.kept) {
+      front_.state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
+        f.vol[i] = f.mass[i] / f.rho[i];
+        if (in.pressure) f.p[i] = pressure_of(f, eos, i);
+      });
+      return;
+    }
+    if (plan.tension != TensionForm::None) {
+      const std::tuple<NumberDensity, Colour> terms{NumberDensity{w_self_}, Colour{colour_phase_, w_self_}};
+      front_.colour_density.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+        set_density(f, i, sum.template get<sum::number_density>());
+        if (in.pressure) f.p[i] = pressure_of(f, eos, i);
+        f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
+      });
+      const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
+      front_.normal.run(ctx, std::tuple<Normal>{Normal{}}, [&](std::size_t i, const auto& sum) {
+        const VecD n = sum.template get<sum::colour_gradient>();
+        const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
+        f.normal[i] = ok ? n : VecD{};
+        f.unit_normal[i] = ok ? n / norm(n) : VecD{};
+      });
+      if (plan.tension == TensionForm::Csf)
+        front_.curvature.run(ctx, std::tuple<Curvature>{Curvature{w_self_}}, [&](std::size_t i, const auto& sum) {
+          // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
+          f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
+                                                                                   sum.template get<sum::reliable_weight>())
+                                                       : Real(0);
+        });
+    } else {
+      front_.density.run(ctx, std::tuple<NumberDensity>{NumberDensity{w_self_}}, [&](std::size_t i, const auto& sum) {
+        set_density(f, i, sum.template get<sum::number_density>());
+        if (in.pressure) f.p[i] = pressure_of(f, eos, i);
+      });
+    }
+    if (plan.heat == HeatForm::Corrected)
+      front_.temperature_gradient.run(ctx, std::tuple<TemperatureGradient>{}, [&](std::size_t i, const auto& sum) {
+        f.grad_T[i] = ConductionClearyMonaghan1999Corrected::gradient<D>(sum.template get<sum::gradient_metric>(),
+                                                                        sum.template get<sum::temperature_difference_gradient>());
+      });
+    if (plan.full_stress) {
+      const std::tuple<JumpGradient> terms{JumpGradient{mu_pair_.data(), mu_.size(), viscous_volume_scale_}};
+      front_.jump.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+        f.viscous_jump[i] = ViscosityJumpStress::force_density(sum.template get<sum::velocity_gradient>(),
+                                                               sum.template get<sum::viscosity_gradient>());
+      });
+    }
+  }
+
+  // Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
+  // the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
+  // sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into
+  // the pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
+  // With heat transfer also the exchange sums of the wall temperatures (then balanced).
+  void wall_stage(System& s, const PairLoopContext<D, Kernel>& ctx, const EvalInputs& in) {
+    WallSet<D>& w = s.walls;
+    Real* pw_phase = wall_phase_pressure_.data();
+    const std::size_t nph = in.nph;
+    auto finish = [&](std::size_t k, const auto* acc) {
+      if (in.flow) {
+        const Real p_all = WallAdami2012<D>::pressure(acc[0], in.body, in.p_bg);
+        w.p[k] = p_all;
+        for (std::size_t q = 0; q < nph; ++q)
+          pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], in.body, p_all) : p_all;
+        w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
+      }
+      if constexpr (requires { acc[0].sum_omega_t; }) keep_exchange_sums(k, acc[0]);
+    };
+    if (in.heat) {
+      const WallExtrapolationThermal term{in.flow && nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
+                                          w.conductivity.data()};
+      front_.thermal_wall.run(ctx, term, finish);
+      #pragma omp single
+      balance_wall_temperatures(s);
+    } else {
+      front_.wall.run(ctx, WallExtrapolation{nph > 1}, finish);
+    }
+  }
+
+  // One force pass and its finish: the core pass sets a = F/m + φ g − damping·v [+ the
+  // viscosity-jump force density / ρ] (φ: the Boussinesq factor, or 1 − ρ0/ρ for the
+  // non-Boussinesq form without the weight, 1 otherwise); a further force adds F/m; the
+  // conduction sets dH/dt = Q/m; shifting keeps ∇C and (∇C·∇)u for the next drift.
+  template <Pairs A, Pairs B, class First, class... Rest>
+  void run_force_pass(System& s, const PairLoopContext<D, Kernel>& ctx, const EvalInputs& in) {
+    // A pass over kept pairs or the lists needs no preparation: each thread runs its own
+    // instance (one compiled body per pass type) and adds its pair count.
+    static_assert(A != Pairs::ListKeep && B != Pairs::ListKeep);
+    PairPass<D, A, B, First, Rest...> pass;
+    const std::tuple<First, Rest...> terms{make_term<First>(s.cfg), make_term<Rest>(s.cfg)...};
+    FluidSet<D>& f = s.fluid;
+    if constexpr (std::is_same_v<First, Viscous> || sizeof...(Rest) > 0) {
+      const bool full_stress = plan_.full_stress;
+      const Real weight = weight_;
+      const ReferenceTemperature<D> t_ref = t_ref_;
+      const Real* beta_b = beta_boussinesq_.data();
+      const Real* rho_bal = rho_balanced_.data();
+      pass.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+        Real buoyancy = 1;
+        if (in.heat) {
+          const std::int32_t ph = f.phase[i];
+          buoyancy = in.split ? ThermalReferenceDensitySzewc2011::body_factor(rho_bal[ph], f.rho[i])
+                              : BoussinesqBuoyancy::factor(weight, beta_b[ph], f.T[i], t_ref.at(f.x[i]));
+        }
+        f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * in.body - in.damping * f.v[i];
+        if (full_stress) f.a[i] += f.viscous_jump[i] / f.rho[i];
+      });
+    } else if constexpr (std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected>) {
+      pass.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i]; });
+    } else if constexpr (std::is_same_v<First, Shifting> || std::is_same_v<First, ShiftingInterfaces>) {
+      pass.run(ctx, terms, [&](std::size_t i, const auto& sum) {
+        VecD grad_c = sum.template get<sum::concentration_gradient>();
+        if constexpr (std::is_same_v<First, ShiftingInterfaces>)
+          grad_c = ParticleShiftingLind2012::tangential(grad_c, sum.template get<sum::other_phase_gradient>());
+        f.shift[i] = grad_c;
+        f.shift_dv[i] = sum.template get<sum::velocity_gradient>().along(grad_c);
+      });
+    } else {
+      static_assert(std::is_same_v<typename First::sums, SumList<sum::force>>, "a force pass adds to a, dH/dt or the shift");
+      pass.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.a[i] += sum.template get<sum::force>() / f.mass[i]; });
+    }
+    force_pairs_.fetch_add(pass.pairs(), std::memory_order_relaxed);
+  }
   // Specific enthalpy kick H += kick dH/dt and T = H/c (no phase change), fused into the
   // velocity kicks.
   struct HeatKick {
@@ -532,40 +731,6 @@ class WcsphHuAdams2006 {
     ++s.steps;
     run_passes(s);
     return kick_and_scan(s, 0.5 * dt);
-  }
-
-  // Conduction only: volumes from the density pass, then the heat rates.
-  template <Pairs Src>
-  void evaluate_conduction(System& s) {
-    DensityPass density;
-    StatePass state;
-    WallScatterPass<D, WallExtrapolationThermal> wall;
-    PairPass<D, Src, Pairs::Kept, Conduction> heat;
-    const auto ctx = s.pair_context();
-    const bool summation = s.cfg.density == DensityMethod::Summation;
-    if (summation) density.prepare(ctx);
-    else state.prepare(ctx);
-    wall.prepare(s.walls.size(), 1);
-    heat.prepare(ctx);
-    const WallExtrapolationThermal wall_term{false, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
-                                             s.walls.conductivity.data()};
-    const std::tuple<NumberDensity> density_terms{NumberDensity{w_self_}};
-    const std::tuple<Conduction> heat_terms{make_term<Conduction>(s.cfg)};
-    FluidSet<D>& f = s.fluid;
-    #pragma omp parallel
-    {
-      if (summation) {
-        density.run(ctx, density_terms,
-                    [&](std::size_t i, const auto& sum) { set_density(f, i, sum.template get<sum::number_density>()); });
-      } else {
-        state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) { f.vol[i] = f.mass[i] / f.rho[i]; });
-      }
-      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) { keep_exchange_sums(k, acc[0]); });
-      #pragma omp single
-      balance_wall_temperatures(s);
-      heat.run(ctx, heat_terms, [&](std::size_t i, const auto& sum) { f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i]; });
-    }
-    s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + heat.pairs();
   }
 
   // Wall temperatures and conductivities at time t, before the passes. Every wall particle is a
@@ -671,146 +836,6 @@ class WcsphHuAdams2006 {
     }
   }
 
-  // The three passes in one parallel region (Projection: no equation of state, and ForceTerms
-  // do not include a pressure term).
-  template <Pairs ForceSrc, bool Projection, class... ForceTerms>
-  void evaluate_with(System& s) {
-    constexpr bool corrected_heat = (std::is_same_v<ForceTerms, ConductionCorrected> || ...);
-    constexpr bool heat = (std::is_same_v<ForceTerms, Conduction> || ...) || corrected_heat;
-    constexpr bool csf = (std::is_same_v<ForceTerms, SurfaceTension> || ...);
-    constexpr bool tension = csf || (std::is_same_v<ForceTerms, CapillaryStress> || ...);
-    constexpr bool shifting = has_shifting<ForceTerms...>;
-    std::conditional_t<tension, ColourDensityPass, DensityPass> density;
-    TemperatureGradientPass temperature_gradient;
-    NormalPass normal;
-    CurvaturePass curvature;
-    JumpGradientPass jump;
-    StatePass state;
-    std::conditional_t<heat, WallScatterPass<D, WallExtrapolationThermal>, WallPass> wall;
-    ForcePass<ForceSrc, ForceTerms...> force;
-    const auto ctx = s.pair_context();
-    const std::size_t nph = eos_.size();
-    const std::size_t nw = s.walls.size();
-    const bool summation = s.cfg.density == DensityMethod::Summation;
-    if (summation) density.prepare(ctx);
-    else state.prepare(ctx);
-    if constexpr (tension) normal.prepare(ctx);
-    if constexpr (csf) curvature.prepare(ctx);
-    const bool full_stress = full_stress_ && summation;
-    if (full_stress) jump.prepare(ctx);
-    if constexpr (corrected_heat) temperature_gradient.prepare(ctx);
-    wall.prepare(nw, nph > 1 ? nph + 1 : 1);
-    force.prepare(ctx);
-    wall_phase_pressure_.resize(nw * nph);
-
-    const VecD body = gravity_.at(s.time);
-    const Real damping = s.time < s.cfg.damping_until ? s.cfg.damping_rate : 0;  // settling only
-    const Real p_bg = s.cfg.background_pressure;
-    const std::tuple<ForceTerms...> force_terms = make_force_terms<ForceTerms...>(s.cfg);
-    const auto density_terms = [&] {
-      if constexpr (tension) return std::tuple<NumberDensity, Colour>{NumberDensity{w_self_}, Colour{colour_phase_, w_self_}};
-      else return std::tuple<NumberDensity>{NumberDensity{w_self_}};
-    }();
-    const std::tuple<Normal> normal_terms{Normal{}};
-    const std::tuple<Curvature> curvature_terms{Curvature{w_self_}};
-    const std::tuple<JumpGradient> jump_terms{JumpGradient{mu_pair_.data(), mu_.size(), viscous_volume_scale_}};
-    const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
-    const auto wall_term = [&] {
-      if constexpr (heat) return WallExtrapolationThermal{nph > 1, beta_boussinesq_.data(), weight_, rho_balanced_.data(), t_ref_, k_.data(), eta2_,
-                                                          s.walls.conductivity.data()};
-      else return WallExtrapolation{nph > 1};
-    }();
-    FluidSet<D>& f = s.fluid;
-    WallSet<D>& w = s.walls;
-    Real* pw_phase = wall_phase_pressure_.data();
-    const TaitEos* eos = eos_.data();
-    const Real weight = weight_;
-    const ReferenceTemperature<D> t_ref = t_ref_;
-    const Real* beta_b = beta_boussinesq_.data();
-    const Real* rho_bal = rho_balanced_.data();
-    const bool split = reference_density_ && !s.cfg.heat.weight;
-    #pragma omp parallel
-    {
-      if (summation) {
-        density.run(ctx, density_terms, [&](std::size_t i, const auto& sum) {
-          set_density(f, i, sum.template get<sum::number_density>());
-          if constexpr (!Projection) f.p[i] = pressure_of(f, eos, i);
-          if constexpr (tension)
-            f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
-        });
-        if constexpr (tension) {
-          normal.run(ctx, normal_terms, [&](std::size_t i, const auto& sum) {
-            const VecD n = sum.template get<sum::colour_gradient>();
-            const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
-            f.normal[i] = ok ? n : VecD{};
-            f.unit_normal[i] = ok ? n / norm(n) : VecD{};
-          });
-          if constexpr (csf) curvature.run(ctx, curvature_terms, [&](std::size_t i, const auto& sum) {
-            // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
-            f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
-                                                                                     sum.template get<sum::reliable_weight>())
-                                                         : Real(0);
-          });
-        }
-        if constexpr (corrected_heat) temperature_gradient.run(ctx, std::tuple<TemperatureGradient>{}, [&](std::size_t i, const auto& sum) {
-          f.grad_T[i] = ConductionClearyMonaghan1999Corrected::gradient<D>(sum.template get<sum::gradient_metric>(),
-                                                                          sum.template get<sum::temperature_difference_gradient>());
-        });
-        if (full_stress) jump.run(ctx, jump_terms, [&](std::size_t i, const auto& sum) {
-          f.viscous_jump[i] = ViscosityJumpStress::force_density(sum.template get<sum::velocity_gradient>(),
-                                                                 sum.template get<sum::viscosity_gradient>());
-        });
-      } else {
-        state.run(ctx, std::tuple<>{}, [&](std::size_t i, const auto&) {
-          f.vol[i] = f.mass[i] / f.rho[i];
-          f.p[i] = pressure_of(f, eos, i);
-        });
-      }
-      // Wall pressure and ghost velocity from the fluid (Adami et al. 2012). In multiphase cases
-      // the pressure is also extrapolated from each phase's own neighbours, and a fluid particle
-      // sees the wall pressure of its phase: mixing a liquid's hydrostatic head ρ_l g Δy into
-      // the pressure a gas particle sees next to a wall would accelerate it by ~ρ_l/ρ_g · g.
-      wall.run(ctx, wall_term, [&](std::size_t k, const auto* acc) {
-        const Real p_all = WallAdami2012<D>::pressure(acc[0], body, p_bg);
-        w.p[k] = p_all;
-        for (std::size_t q = 0; q < nph; ++q)
-          pw_phase[k * nph + q] = nph > 1 ? WallAdami2012<D>::pressure(acc[1 + q], body, p_all) : p_all;
-        w.v_ghost[k] = w.no_slip[k] ? WallAdami2012<D>::ghost_velocity(acc[0], w.v_wall[k]) : w.v_wall[k];
-        if constexpr (heat) keep_exchange_sums(k, acc[0]);
-      });
-      if constexpr (heat) {
-        #pragma omp single
-        balance_wall_temperatures(s);
-      }
-      force.run(ctx, force_terms, [&](std::size_t i, const auto& sum) {
-        if constexpr (heat) {
-          // Boussinesq: 1 − β (T − T_ref) (or without the weight −β (T − T_ref)); non-Boussinesq:
-          // 1, or 1 − ρ0/ρ where the weight of ρ0 is split off with its hydrostatic pressure.
-          const std::int32_t ph = f.phase[i];
-          const Real buoyancy = split ? ThermalReferenceDensitySzewc2011::body_factor(rho_bal[ph], f.rho[i])
-                                      : BoussinesqBuoyancy::factor(weight, beta_b[ph], f.T[i], t_ref.at(f.x[i]));
-          f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * body - damping * f.v[i];
-          if (full_stress) f.a[i] += f.viscous_jump[i] / f.rho[i];
-          f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i];
-        } else {
-          f.a[i] = sum.template get<sum::force>() / f.mass[i] + body - damping * f.v[i];
-          if (full_stress) f.a[i] += f.viscous_jump[i] / f.rho[i];
-        }
-        if constexpr (shifting) {
-          VecD grad_c = sum.template get<sum::concentration_gradient>();
-          if constexpr ((std::is_same_v<ForceTerms, ShiftingInterfaces> || ...))
-            grad_c = ParticleShiftingLind2012::tangential(grad_c, sum.template get<sum::other_phase_gradient>());
-          f.shift[i] = grad_c;
-          f.shift_dv[i] = sum.template get<sum::velocity_gradient>().along(grad_c);
-        }
-      });
-    }
-    s.pairs = (summation ? density.pairs() : state.pairs()) + wall.pairs() + force.pairs();
-    if constexpr (tension) s.pairs += normal.pairs() + curvature.pairs();  // 0 for a pass not run
-    if (full_stress) s.pairs += jump.pairs();
-    if constexpr (corrected_heat) s.pairs += temperature_gradient.pairs();
-  }
-
   // ρ = m σ and V = 1/σ from the number density (eq. 14): the density pass's finish.
   SPHASE_INLINE static void set_density(FluidSet<D>& f, std::size_t i, Real sigma) {
     f.rho[i] = NumberDensityHuAdams2006::density(f.mass[i], sigma);
@@ -858,11 +883,6 @@ class WcsphHuAdams2006 {
       return Conduction{k_pair_.data(), k_.data(), nph, eta2_, volume_scale2_};
     }
   }
-  template <class... T>
-  std::tuple<T...> make_force_terms(const SimulationConfig& cfg) const {
-    return std::tuple<T...>{make_term<T>(cfg)...};
-  }
-
   // What the end of a step checks of particle i: its speed and acceleration for the next time
   // step, and whether it is still sound (finite, density deviation, speed below the sound speed).
   struct ScanLimits {
@@ -924,7 +944,6 @@ class WcsphHuAdams2006 {
   std::vector<Real> mu_;
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
-  bool full_stress_ = false;  // particles.viscous_term = "full_stress"
   Real sigma_ = 0, tension_rho_min_ = 0;  // surface tension of the phase pair [N/m], its smaller density
   std::int32_t colour_phase_ = 0;         // the pair's first phase (colour 1)
   Gravity<D> gravity_;
@@ -942,6 +961,10 @@ class WcsphHuAdams2006 {
   std::vector<cases::Expression> wall_temperature_;  // per side 2 axis + (0 min, 1 max): T(x, [y, z,] t)
   std::vector<char> fixed_temperature_;  // per side: a fixed temperature (else T_w from the fluid)
   std::vector<Real> exchange_t_, exchange_;  // per wall particle, Σ_a ω_aw T_a and Σ_a ω_aw of the last wall pass
+  // The passes.
+  ForcePlan plan_;
+  FrontPasses front_;
+  std::atomic<std::uint64_t> force_pairs_{0};  // pair interactions of the force passes of the last evaluation
 };
 
 }  // namespace sphase
