@@ -39,7 +39,7 @@ cases::FluidLattice<2> jittered(double dx, int n, unsigned seed) {
 }
 
 using Solver2 = CaseSolver<2, WendlandC2<2>>;
-using Scheme2 = WcsphHuAdams2006<2, WendlandC2<2>>;
+using Scheme2 = MultiphasePasses<2, WendlandC2<2>>;
 
 // A view offers exactly the declared fields: reading another one does not compile.
 template <class View, class Tag>

@@ -47,7 +47,7 @@
 #include <vector>
 
 #include "sphase/core/error.hpp"
-#include "sphase/engine/schemes/wcsph_hu_adams2006.hpp"
+#include "sphase/engine/schemes/multiphase_passes.hpp"
 #include "sphase/linear/sparse_solver.hpp"
 #include "sphase/physics/projection/potential_gradient.hpp"
 #include "sphase/physics/projection/pressure_filter_same_phase.hpp"
@@ -68,33 +68,34 @@ struct ProjectionStats {
 };
 
 template <int D, class Kernel>
-class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
-  using Base = WcsphHuAdams2006<D, Kernel>;
+class IsphProjection {
+  using Passes = MultiphasePasses<D, Kernel>;
 
  public:
   using VecD = Vec<D>;
   using System = ParticleSystem<D, Kernel>;
-  using typename Base::Continuity;
-  using typename Base::NumberDensity;
-  using typename Base::Pressure;
-  using typename Base::PressureWeighted;
+  using Continuity = typename Passes::Continuity;
+  using NumberDensity = typename Passes::NumberDensity;
+  using Pressure = typename Passes::Pressure;
+  using PressureWeighted = typename Passes::PressureWeighted;
+  using HaloFields = typename Passes::HaloFields;
   using GaugeGradient = PotentialGradient::Term<D, fluid_field::gauge>;
   using CorrectionGradient = PotentialGradient::Term<D, fluid_field::correction>;
 
   static FieldMask fluid_fields(const SimulationConfig& cfg) {
-    FieldMask m = Base::fluid_fields(cfg) | Continuity::reads::mask | Pressure::reads::mask | PressureWeighted::reads::mask;
+    FieldMask m = Passes::fluid_fields(cfg) | Continuity::reads::mask | Pressure::reads::mask | PressureWeighted::reads::mask;
     if (cfg.scheme == SchemeKind::ProjectionGps) m |= GaugeGradient::reads::mask;
     if (cfg.projection.density_correction) m |= CorrectionGradient::reads::mask;
     return m;
   }
   static FieldMask wall_fields(const SimulationConfig& cfg) {
-    FieldMask m = Base::wall_fields(cfg);
+    FieldMask m = Passes::wall_fields(cfg);
     if (cfg.scheme == SchemeKind::ProjectionGps) m |= FieldList<wall_field::gauge>::mask;
     if (cfg.projection.density_correction) m |= FieldList<wall_field::correction>::mask;
     return m;
   }
 
-  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : Base(cfg, kernel) {
+  IsphProjection(const SimulationConfig& cfg, const Kernel& kernel) : passes_(cfg, kernel) {
     SPHASE_REQUIRE(cfg.projection_scheme(), "internal: a projection scheme for a WCSPH case");
     SPHASE_REQUIRE(cfg.density == DensityMethod::Summation, "a projection scheme needs particles.density = \"summation\"");
     SPHASE_REQUIRE(!cfg.heat.enabled || !cfg.heat.conduction_only, "a conduction-only case has no flow to project");
@@ -109,7 +110,6 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     st.preconditioner_reuse = cfg.projection.preconditioner_reuse;
     st.amg_strong_threshold = cfg.projection.amg_strong_threshold;
     solver_ = linear::make_sparse_solver(st);
-    this->c_max_ = std::numeric_limits<Real>::infinity();  // no sound speed: no speed limit from it
     gps_ = cfg.scheme == SchemeKind::ProjectionGps;
     SPHASE_REQUIRE(cfg.pressure_term != PressureTerm::Difference, "the difference pressure term is a weakly compressible one");
     weighted_ = cfg.pressure_term == PressureTerm::DensityWeighted;
@@ -117,12 +117,16 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   }
 
   Real max_sound_speed() const { return 0; }
+  const std::vector<TaitEos>& eos() const { return passes_.eos(); }
+  VecD gravity_at(Real t) const { return passes_.gravity_at(t); }
+  /// dρ/dt is a field of the continuity form, which the projection schemes do not use.
+  void density_rate(System&) { SPHASE_REQUIRE(false, "internal: a density rate asked of a projection scheme"); }
   Real speed_limit() const { return std::numeric_limits<Real>::infinity(); }
   const ProjectionStats& stats() const { return stats_; }
   std::string solver_name() const { return solver_->name(); }
 
   void start(System& s) {
-    Base::start(s);
+    passes_.start(s);
     FluidSet<D>& f = s.fluid;
     const Real p_bg = s.cfg.background_pressure;
     for (std::size_t i = 0; i < f.size(); ++i) f.p[i] = p_bg;
@@ -136,7 +140,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   /// divergence-free (∇·(∇p/ρ) = ∇·a*), and the accelerations, at the current positions.
   void evaluate(System& s) {
     s.update_lists();
-    this->run_passes(s);
+    passes_.run_passes(s);
     explicit_acceleration_max(s);
     FluidSet<D>& f = s.fluid;
     // The "velocity" whose divergence the pressure removes is the acceleration a* itself.
@@ -151,10 +155,10 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     FluidSet<D>& f = s.fluid;
     const std::size_t n = f.size();
     s.update_lists();
-    this->run_passes(s);  // a = a* (every force but the pressure)
+    passes_.run_passes(s);  // a = a* (every force but the pressure)
     // Heat: H^{n+1} = H^n + Δt dH/dt of these passes (explicit, at the time level of the
     // explicit forces), T = H/c.
-    if (const auto heat = this->heat_kick(f, dt); heat.on) {
+    if (const auto heat = passes_.heat_kick(f, dt); heat.on) {
       #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) heat.kick(i);
     }
@@ -193,13 +197,13 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
 
   /// The end-of-step scan; its acceleration maximum includes that of the explicit forces.
   StepScan scan(System& s) {
-    StepScan sc = Base::scan(s);
+    StepScan sc = passes_.kick_and_scan(s, 0, speed_limit());
     sc.amax2 = std::max(sc.amax2, a_star2_);
     return sc;
   }
 
   Real time_step(System& s, const StepScan& scan) const {
-    const Real dt = this->time_step_for(s, scan, 0);
+    const Real dt = passes_.time_step_for(s, scan, 0);
     SPHASE_REQUIRE(std::isfinite(dt), "a projection scheme needs a time-step limit: the case has no flow speed, viscosity, "
                                       "body force or surface tension yet; set time.max_dt");
     return dt;
@@ -236,7 +240,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     if (offset) std::copy(v_wall_saved_.begin(), v_wall_saved_.end(), w.v_wall.begin());
   }
   // The walls' share of the body force (g, or 0 where a Boussinesq case leaves out the weight).
-  VecD wall_body(const System& s) const { return this->weight_ * this->gravity_.at(s.time); }
+  VecD wall_body(const System& s) const { return passes_.weight() * passes_.gravity_at(s.time); }
 
   // −∇p/ρ of the current fluid pressures and the per-phase wall pressures of the last wall pass
   // or solve into acc: the Hu & Adams term (eq. 15), or the density-weighted one with the wall
@@ -247,11 +251,11 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     const Real* mass = s.fluid.mass.data();
     const auto finish = [&](std::size_t i, const auto& sum) { out[i] = sum.template get<sum::force>() / mass[i]; };
     if (weighted_) {
-      PressureWeighted term = this->template make_term<PressureWeighted>(s.cfg);
+      PressureWeighted term = passes_.template make_term<PressureWeighted>(s.cfg);
       term.eos = nullptr;
       kept_pass(s, term, finish);
     } else {
-      kept_pass(s, this->template make_term<Pressure>(s.cfg), finish);
+      kept_pass(s, passes_.template make_term<Pressure>(s.cfg), finish);
     }
   }
 
@@ -338,10 +342,10 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       a.col[static_cast<std::size_t>(a.row_start[r])] = static_cast<std::int32_t>(r);
     }
     body_rhs_.assign(rows, 0.0);
-    const Real eta2 = this->eta2_;
-    const VecD g = this->gravity_.at(s.time);
+    const Real eta2 = passes_.eta2();
+    const VecD g = passes_.gravity_at(s.time);
     const bool heat = s.cfg.heat.enabled;
-    const Real w_floor = 1e-12 * this->w_self_;
+    const Real w_floor = 1e-12 * passes_.self_weight();
     auto put = [&](std::size_t r, std::size_t c, Real v) {
       const auto k = static_cast<std::size_t>(cnt[r]++);
       a.col[k] = static_cast<std::int32_t>(c);
@@ -361,7 +365,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       }
       const std::size_t bw = s.wall_nbrs.begin(i);
       Real body_factor = 1;
-      if (heat) body_factor = BoussinesqBuoyancy::factor(this->weight_, this->beta_boussinesq_[f.phase[i]], f.T[i], this->t_ref_.at(f.x[i]));
+      if (heat) body_factor = BoussinesqBuoyancy::factor(passes_.weight(), passes_.boussinesq_expansion()[f.phase[i]], f.T[i], passes_.reference_temperature().at(f.x[i]));
       const std::size_t slot = slot_of(f, i);
       for (std::size_t k = bw; k < bw + kept.wall_n[i]; ++k) {
         const std::uint32_t wk = kept.wall_j[k];
@@ -488,12 +492,12 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   // Wall pressures into the walls' p and the per-phase table the pressure term reads.
   void set_wall_pressures(System& s, const std::vector<Real>& x) {
     WallSet<D>& w = s.walls;
-    const std::size_t nph = this->eos_.size(), nw = w.size();
+    const std::size_t nph = passes_.eos().size(), nw = w.size();
     wall_values(x, nw, s.cfg.background_pressure, wall_table_, w.p.data());
-    this->wall_phase_pressure_.resize(nw * nph);
+    passes_.wall_phase_pressure().resize(nw * nph);
     for (std::size_t k = 0; k < nw; ++k)
       for (std::size_t ph = 0; ph < nph; ++ph)
-        this->wall_phase_pressure_[k * nph + ph] = wall_table_[k * slots_ + (slots_ > 1 ? ph : 0)];
+        passes_.wall_phase_pressure()[k * nph + ph] = wall_table_[k * slots_ + (slots_ > 1 ? ph : 0)];
   }
 
   // The wall particle and slot of wall unknown q (≥ n).
@@ -512,11 +516,11 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       rhs_[i] = PressurePoissonCumminsRudman1999::divergence_source(f.vol[i], cont_[i], dt);
       x_[i] = f.p[i];
     }
-    const std::size_t nph = this->eos_.size();
+    const std::size_t nph = passes_.eos().size();
     for (std::size_t q = n; q < rows; ++q) {
       rhs_[q] = body_rhs_[q];
       // The walls' Adami pressures of the fluid's pⁿ (the last wall pass) as the first guess.
-      x_[q] = slots_ > 1 ? this->wall_phase_pressure_[wall_of(q, n) * nph + slot_of_unknown(q, n)] : s.walls.p[wall_of(q, n)];
+      x_[q] = slots_ > 1 ? passes_.wall_phase_pressure()[wall_of(q, n) * nph + slot_of_unknown(q, n)] : s.walls.p[wall_of(q, n)];
     }
     solve(s, rhs_, x_, "pressure");
     shift_to(x_, n, s.cfg.background_pressure);
@@ -549,7 +553,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     for (std::size_t i = 0; i < n; ++i) f.gauge[i] = x_[i];
     wall_values(x_, w.size(), 0, wall_table_, w.gauge.data());
     potential_gradient<GaugeGradient>(s, wall_table_, pressure_scratch_);
-    const Real* mu = this->mu_.data();
+    const Real* mu = passes_.viscosities().data();
     // p += φ − μ ∇·u*, with ∇·u* = −Σ_b V_b u*_ab·∇W (cont_).
     for (std::size_t i = 0; i < n; ++i) f.p[i] += f.gauge[i] + mu[f.phase[i]] * cont_[i];
     Real lo = std::numeric_limits<Real>::infinity();
@@ -562,7 +566,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
       Real* out = filtered_.data();
       const Real* p = f.p.data();
       using Filter = PressureFilterSamePhase::Term<D, Kernel>;
-      kept_pass(s, Filter{s.kernel, this->w_self_}, [&](std::size_t i, const auto& sum) {
+      kept_pass(s, Filter{s.kernel, passes_.self_weight()}, [&](std::size_t i, const auto& sum) {
         out[i] = PressureFilterSamePhase::filtered<D>(p[i], sum, theta);
       });
       std::copy(filtered_.begin(), filtered_.end(), f.p.begin());
@@ -578,14 +582,14 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
     const std::size_t n = f.size();
     {
       const auto ctx = s.pair_context();
-      typename Base::DensityPass density;
+      typename Passes::DensityPass density;
       density.prepare(ctx);
-      const std::tuple<NumberDensity> terms{NumberDensity{this->w_self_}};
+      const std::tuple<NumberDensity> terms{NumberDensity{passes_.self_weight()}};
       #pragma omp parallel
-      density.run(ctx, terms, [&](std::size_t i, const auto& sum) { Base::set_density(f, i, sum.template get<sum::number_density>()); });
+      density.run(ctx, terms, [&](std::size_t i, const auto& sum) { Passes::set_density(f, i, sum.template get<sum::number_density>()); });
       s.pairs += density.pairs();
     }
-    const auto& eos = this->eos_;
+    const auto& eos = passes_.eos();
     Real worst = 0;
     for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(f.rho[i] / eos[static_cast<std::size_t>(f.phase[i])].rho0 - 1));
     if (worst < kDensityAtRest) return;  // nothing to correct but round-off
@@ -609,6 +613,7 @@ class IsphProjection : public WcsphHuAdams2006<D, Kernel> {
   }
 
   std::vector<Real> filtered_;
+  Passes passes_;  // density, interface fields, walls and every force but the pressure
   std::unique_ptr<linear::SparseSolver> solver_;
   // Largest |ρ*/ρ0 − 1| below which the density correction has nothing to do.
   static constexpr Real kDensityAtRest = 1e-9;
