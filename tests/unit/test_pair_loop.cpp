@@ -4,6 +4,7 @@
 // from the declarations.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -216,6 +217,66 @@ TEST(ParticlesComeAndGo, InsertAndRemoveInTheMiddleOfARun) {
   // A new insertion after the restart continues the ids.
   r->insert_particles(0, 1, [](std::size_t) {});
   EXPECT_EQ(r->fluid().next_id(), next0 + 4);
+}
+
+// Changes queued for the next step are applied in one batch inside it: one list build per step,
+// no extra evaluation. Each step 1 % of the particles are copied and their originals removed
+// (each particle moves to the end of the arrays with a new id), which must leave the flow as it
+// was, to round-off (the order of the sums changes), against a run without changes.
+TEST(ParticlesComeAndGo, QueuedChangesAreOneBatchInTheNextStep) {
+  SimulationConfig c = periodic_two_phase(0.05);
+  auto lattice = jittered(0.05, 20, 21);
+  auto ref = std::make_unique<Solver2>(c, lattice, cases::WallLattice<2>{});
+  auto s = std::make_unique<Solver2>(c, lattice, cases::WallLattice<2>{});
+  const std::size_t n = s->fluid().size();
+  const std::size_t k = n / 100;
+  for (int step = 0; step < 10; ++step) {
+    auto& batch = s->queued_changes();
+    batch.remove.assign(n, 0);
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t i = (j * 97 + static_cast<std::size_t>(step) * 13) % n;
+      if (batch.remove[i]) continue;
+      batch.copy_from.push_back(i);
+      batch.remove[i] = 1;
+    }
+    const std::size_t copies = batch.copy_from.size();
+    const std::int64_t next = s->fluid().next_id();
+    const long builds = s->list_builds();
+    s->step();
+    ref->step();
+    EXPECT_EQ(s->fluid().size(), n);
+    EXPECT_EQ(s->fluid().next_id(), next + static_cast<std::int64_t>(copies));
+    EXPECT_EQ(s->list_builds(), builds + 1);  // once, whatever the displacements
+    EXPECT_TRUE(s->queued_changes().empty());
+  }
+  std::set<std::int64_t> ids(s->fluid().id.begin(), s->fluid().id.end());
+  EXPECT_EQ(ids.size(), n);
+  // The same flow: kinetic energy, momentum and the sorted positions' centroid per phase.
+  auto summary = [](const FluidSet<2>& f) {
+    std::array<double, 4> out{};
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      out[0] += f.mass[i] * norm2(f.v[i]);
+      out[1] += f.mass[i] * f.v[i][1];
+      out[2] += f.phase[i] == 1 ? f.x[i][1] : 0;
+      out[3] += f.rho[i];
+    }
+    return out;
+  };
+  const auto a = summary(s->fluid()), b = summary(ref->fluid());
+  EXPECT_NEAR(a[0], b[0], 1e-9 * std::abs(b[0]));
+  EXPECT_NEAR(a[1], b[1], 1e-9 * std::sqrt(b[0]));
+  EXPECT_NEAR(a[2], b[2], 1e-10 * std::abs(b[2]));
+  EXPECT_NEAR(a[3], b[3], 1e-12 * b[3]);
+  // A copy and a removal of different particles in one batch: n + 1 − 2 particles, and the
+  // copy (moved a quarter spacing) interacts at once.
+  auto& batch = s->queued_changes();
+  batch.copy_from = {5};
+  batch.edit = [](FluidSet<2>& f, std::size_t, std::size_t i) { f.x[i][0] += 0.0125; };
+  batch.remove.assign(n, 0);
+  batch.remove[1] = batch.remove[2] = 1;
+  s->step();
+  EXPECT_EQ(s->fluid().size(), n - 1);
+  for (auto r : s->fluid().rho) EXPECT_TRUE(std::isfinite(r));
 }
 
 TEST(PairLoop, HaloFieldsFollowFromTheDeclarations) {

@@ -211,6 +211,21 @@ struct ParticleSet : Fields {
     return first;
   }
 
+  /// Appends one copy of particle from[k] per entry, each with a new id, in one pass per field;
+  /// returns the index of the first copy.
+  std::size_t append_copies(const std::vector<std::size_t>& from) {
+    SPHASE_REQUIRE(halo_ == 0, "internal: insert with halo particles present");
+    for (std::size_t f : from) SPHASE_REQUIRE(f < n_, "internal: insert from particle " << f << " of " << n_);
+    const std::size_t first = n_;
+    for_each_field([&](const FieldInfo&, auto& field) {
+      field.reserve(n_ + from.size());
+      for (std::size_t f : from) field.push_back(field[f]);
+    });
+    n_ += from.size();
+    for (std::size_t i = first; i < n_; ++i) this->id[i] = next_id_++;
+    return first;
+  }
+
   /// Removes the owned particles whose `remove[i]` is non-zero, keeping the others in order.
   void remove_marked(const std::vector<std::uint8_t>& remove) {
     SPHASE_REQUIRE(halo_ == 0 && remove.size() == n_, "internal: remove mask of " << remove.size() << " for " << n_);

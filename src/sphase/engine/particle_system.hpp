@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "sphase/core/simulation_config.hpp"
@@ -38,6 +39,17 @@ struct ParticleSystem {
   long steps = 0;
   StepLimit limit = StepLimit::Acoustic;
   std::uint64_t pairs = 0;  // pair interactions of the last step (all passes)
+
+  /// The particle changes of one step, applied together (apply_changes): copies of particles
+  /// (each with a new id; `edit(f, k, i)` sets the fields of the k-th copy, at index i) and
+  /// removals (`remove`: empty, or one flag per particle as they were before the copies).
+  struct Changes {
+    std::vector<std::size_t> copy_from;
+    std::vector<std::uint8_t> remove;
+    std::function<void(FluidSet<D>&, std::size_t, std::size_t)> edit;
+    bool empty() const { return copy_from.empty() && remove.empty(); }
+  };
+  Changes pending;  // applied by the next step after its drift, before its force evaluation
 
   explicit ParticleSystem(const SimulationConfig& c) : cfg(c), kernel(c.h_over_dx * c.dx), support(c.support()) {}
 
@@ -82,6 +94,25 @@ struct ParticleSystem {
     x_at_build = fluid.x;
     lists_built = true;
     ++list_builds;
+  }
+
+  /// Applies the pending changes as one batch: the copies appended and edited, the marked
+  /// particles removed, and the lists marked for one rebuild (the next update or step).
+  void apply_changes() {
+    if (pending.empty()) return;
+    const std::size_t n0 = fluid.size();
+    SPHASE_REQUIRE(pending.remove.empty() || pending.remove.size() == n0,
+                   "internal: a removal mask of " << pending.remove.size() << " for " << n0 << " particles");
+    const std::size_t first = fluid.append_copies(pending.copy_from);
+    if (pending.edit)
+      for (std::size_t k = 0; k < pending.copy_from.size(); ++k) pending.edit(fluid, k, first + k);
+    if (!pending.remove.empty()) {
+      pending.remove.resize(fluid.size(), 0);
+      fluid.remove_marked(pending.remove);
+      SPHASE_REQUIRE(fluid.size() > 0, "every fluid particle was removed");
+    }
+    pending = Changes{};
+    lists_built = false;
   }
 
   /// Rebuilds the lists if they may miss a pair (one parallel scan of the displacements).

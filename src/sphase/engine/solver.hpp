@@ -84,11 +84,17 @@ class Solver {
   /// one's fields (position, phase, mass, ...). Returns nothing: indices change with the sort.
   template <class Edit>
   void insert_particles(std::size_t from, std::size_t k, Edit&& edit) {
+    SPHASE_REQUIRE(s_.pending.empty(), "internal: particles inserted now with changes queued for the next step");
     const std::size_t first = s_.fluid.insert_copies(from, k);
     for (std::size_t i = first; i < first + k; ++i) edit(i);
     s_.lists_built = false;
     evaluate();
   }
+  /// The particle changes the next step applies as one batch (after its drift, before its force
+  /// evaluation; a projection scheme at the start of the step), with the lists rebuilt once and
+  /// no extra evaluation: fill copy_from / remove / edit of the returned batch (ParticleSystem::
+  /// Changes). A checkpoint cannot be taken while changes are queued.
+  typename ParticleSystem<D, Kernel>::Changes& queued_changes() { return s_.pending; }
   /// Removes the fluid particles with remove[i] != 0.
   void remove_particles(const std::vector<std::uint8_t>& remove);
 
@@ -97,6 +103,7 @@ class Solver {
   // which gives the lists of the run that wrote the state, so the restored run continues bit for
   // bit (same thread count) and writing a state never perturbs the run.
   State state() const {
+    SPHASE_REQUIRE(s_.pending.empty(), "internal: a checkpoint with particle changes queued for the next step");
     return State{s_.fluid, s_.walls, s_.x_at_build, s_.time, s_.dt, s_.dt_initial, s_.steps, s_.list_builds, s_.limit};
   }
 
@@ -422,6 +429,7 @@ void Solver<D, Kernel, Scheme>::compute_density_rate() {
 
 template <int D, class Kernel, class Scheme>
 void Solver<D, Kernel, Scheme>::remove_particles(const std::vector<std::uint8_t>& remove) {
+  SPHASE_REQUIRE(s_.pending.empty(), "internal: particles removed now with changes queued for the next step");
   s_.fluid.remove_marked(remove);
   SPHASE_REQUIRE(s_.fluid.size() > 0, "every fluid particle was removed");
   s_.lists_built = false;

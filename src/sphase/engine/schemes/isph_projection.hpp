@@ -153,6 +153,7 @@ class IsphProjection {
   StepScan step(System& s) {
     const Real dt = s.dt;
     FluidSet<D>& f = s.fluid;
+    s.apply_changes();  // the particle changes queued since the last step, at xⁿ
     const std::size_t n = f.size();
     s.update_lists();
     passes_.run_passes(s);  // a = a* (every force but the pressure)

@@ -126,6 +126,7 @@ class WcsphHuAdams2006 {
     }
     s.time += dt;
     ++s.steps;
+    s.apply_changes();  // the step's particle changes, at the drifted positions
     if (s.lists_stale(moved2)) s.rebuild_lists();
     passes_.run_passes(s);
     s.pairs += rate_pairs;
@@ -170,6 +171,8 @@ class WcsphHuAdams2006 {
     for (std::size_t i = 0; i < n; ++i) heat.kick(i);
     s.time += dt;
     ++s.steps;
+    s.apply_changes();
+    if (!s.lists_built) s.rebuild_lists();
     passes_.run_passes(s);
     return passes_.kick_and_scan(s, 0.5 * dt, speed_limit());
   }
