@@ -47,6 +47,10 @@ struct PhaseConfig {
   Real conductivity = 0;   // thermal conductivity k [W/(m K)]
   Real heat_capacity = 1;  // specific heat c [J/(kg K)]
   Real expansion = 0;      // thermal expansion coefficient β [1/K]
+  // A viscosity that follows the temperature (with [heat]): μ(T) piecewise linear through the
+  // points (law_temperature[k], law_viscosity[k]), constant beyond the ends; empty: μ = viscosity.
+  std::vector<Real> law_temperature, law_viscosity;  // [K], [Pa s]
+  bool viscosity_follows_temperature() const { return !law_viscosity.empty(); }
 };
 
 /// Thermal condition of one wall side (beside its flow condition).

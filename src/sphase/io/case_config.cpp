@@ -750,7 +750,27 @@ SimulationConfig read_case(CaseDocument& doc) {
               "is set by heat.nondimensional (Ra, Pr: paper eqs. 37-40, with a = 1, nu = Pr, beta = 1); remove it");
     if (nondim) p.viscosity = 0;  // set from Pr below (not written back: the stored case stays re-readable)
     else if (kin) p.viscosity = ph.real("kinematic_viscosity", {}, Range::non_negative()) * p.density;
-    else p.viscosity = ph.real("viscosity", 0.0, Range::non_negative());
+    else if (!ph.has("viscosity_law")) p.viscosity = ph.real("viscosity", 0.0, Range::non_negative());
+    if (ph.has("viscosity_law")) {
+      // μ(T) piecewise linear through given points (physics/viscosity/viscosity_law_piecewise_linear.hpp).
+      if (dyn || kin) ph.fail("viscosity_law", std::string("give either 'viscosity_law' or '") + (dyn ? "viscosity" : "kinematic_viscosity") + "', not both");
+      if (!heat || nondim)
+        ph.fail("viscosity_law", "is a viscosity that follows the temperature: it needs a [heat] table with dimensional "
+                                 "properties (not heat.nondimensional)");
+      Table law = ph.table("viscosity_law");
+      p.law_temperature = law.reals("temperature", {}, {}, Range::between(-kLargest, kLargest));
+      p.law_viscosity = law.reals("viscosity", p.law_temperature.size(), {}, Range::between(0.0, kLargest));
+      if (p.law_temperature.size() < 2) law.fail("temperature", "give at least two points of mu(T)");
+      for (std::size_t q = 1; q < p.law_temperature.size(); ++q)
+        if (!(p.law_temperature[q] > p.law_temperature[q - 1]))
+          law.fail("temperature", "the temperatures must increase strictly (" + num(p.law_temperature[q - 1]) + " then " +
+                                      num(p.law_temperature[q]) + ")");
+      for (double mu : p.law_viscosity)
+        if (!(mu > 0)) law.fail("viscosity", "the viscosities must be positive (a fluid particle of zero viscosity has no "
+                                             "viscous time step): " + num(mu) + " Pa s");
+      // The largest value stands for the phase where one number is needed (the run-time estimate).
+      p.viscosity = *std::max_element(p.law_viscosity.begin(), p.law_viscosity.end());
+    }
     p.gamma = ph.real("gamma", 7.0, Range::at_least(1.0));
     if (heat && !nondim) {
       p.conductivity = ph.real("conductivity", {}, Range::non_negative());
@@ -861,6 +881,11 @@ SimulationConfig read_case(CaseDocument& doc) {
                                  "force (interface.sharpness): use \"density_weighted\" or \"hu_adams2006\"");
   }
 
+  if (c.viscous_term == ViscousTerm::FullStress)
+    for (const auto& p : c.phases)
+      if (p.viscosity_follows_temperature())
+        part.fail("viscous_term", "\"full_stress\" has not been made for viscosities that follow the temperature (phase '" +
+                                      p.name + "' has a viscosity_law): use \"hu_adams2006\"");
   if (c.viscous_term == ViscousTerm::FullStress && c.phases.size() < 2)
     part.fail("viscous_term", "\"full_stress\" adds the viscous stress at the jump of viscosity between phases: the case defines "
                               "only one phase (remove the key)");
@@ -930,6 +955,11 @@ SimulationConfig read_case(CaseDocument& doc) {
                                   ": remove it from the list");
     if (listed("gauge_potential") && c.scheme != SchemeKind::ProjectionGps)
       out->fail("fields", "'gauge_potential' is computed only by scheme.name = \"isph_gps\": remove it from the list");
+    bool variable_mu = false;
+    for (const auto& p : c.phases) variable_mu = variable_mu || p.viscosity_follows_temperature();
+    if (listed("viscosity") && !variable_mu)
+      out->fail("fields", "'viscosity' is a field only where a phase's viscosity follows the temperature (phase.viscosity_law): "
+                          "remove it from the list");
     if (listed("density_rate") && c.density != DensityMethod::Continuity)
       out->fail("fields", "'density_rate' is computed only with particles.density = \"continuity\": remove it from the list");
     c.diagnostics_interval = out->real("diagnostics_interval", 0.0, Range::non_negative());

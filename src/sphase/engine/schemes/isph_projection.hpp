@@ -555,8 +555,9 @@ class IsphProjection {
     wall_values(x_, w.size(), 0, wall_table_, w.gauge.data());
     potential_gradient<GaugeGradient>(s, wall_table_, pressure_scratch_);
     const Real* mu = passes_.viscosities().data();
+    const Real* mu_i = passes_.plan().particle_viscosity ? f.mu.data() : nullptr;  // a viscosity law μ(T)
     // p += φ − μ ∇·u*, with ∇·u* = −Σ_b V_b u*_ab·∇W (cont_).
-    for (std::size_t i = 0; i < n; ++i) f.p[i] += f.gauge[i] + mu[f.phase[i]] * cont_[i];
+    for (std::size_t i = 0; i < n; ++i) f.p[i] += f.gauge[i] + (mu_i ? mu_i[i] : mu[f.phase[i]]) * cont_[i];
     Real lo = std::numeric_limits<Real>::infinity();
     for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, f.p[i]);
     const Real shift = s.cfg.background_pressure - lo;

@@ -60,6 +60,7 @@
 #include "sphase/physics/sharpness/no_penetration_das_das2009.hpp"
 #include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
 #include "sphase/physics/surface_tension/csf_morris2000.hpp"
+#include "sphase/physics/viscosity/viscosity_law_piecewise_linear.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
 namespace sphase {
@@ -68,6 +69,7 @@ namespace sphase {
 /// step) and the first particle that failed the stability checks (size() if none).
 struct StepScan {
   Real vmax2 = 0, amax2 = 0;
+  Real nu_max = 0;  // largest μ_i/ρ0 over the particles whose viscosity follows the temperature (else 0)
   std::size_t first_bad = std::numeric_limits<std::size_t>::max();
 };
 
@@ -85,6 +87,7 @@ class MultiphasePasses {
   using PressureWeighted = PressureDensityWeightedAdami2012::Term<D>;
   using PressureDifference = PressureDifferenceMonaghan1992::Term<D>;
   using Viscous = ViscousHuAdams2006::Term<D>;
+  using ViscousParticle = ViscousHuAdams2006::ParticleTerm<D>;  // each particle's own μ (a viscosity law μ(T))
   using JumpGradient = ViscosityJumpStress::GradientTerm<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
   using Conduction = ConductionClearyMonaghan1999::Term<D>;
@@ -193,6 +196,15 @@ class MultiphasePasses {
     w_self_ = kernel.value(0);
     viscous_volume_scale_ = lattice_kernel_sum<D>(kernel, cfg.dx);  // physics/viscosity/viscous_hu_adams2006.hpp
     plan_ = force_plan(cfg);
+    if (plan_.particle_viscosity) {
+      // One law per phase; a phase of constant viscosity is a one-point law.
+      for (const auto& ph : cfg.phases) {
+        law_points_.push_back(ph.viscosity_follows_temperature() ? ph.law_temperature : std::vector<Real>{0});
+        law_points_.push_back(ph.viscosity_follows_temperature() ? ph.law_viscosity : std::vector<Real>{ph.viscosity});
+      }
+      for (std::size_t q = 0; q < cfg.phases.size(); ++q)
+        viscosity_law_.push_back({law_points_[2 * q].data(), law_points_[2 * q + 1].data(), law_points_[2 * q].size()});
+    }
     if (cfg.has_surface_tension()) {
       const SurfaceTensionConfig& st = cfg.surface_tension.front();
       sigma_ = st.coefficient;
@@ -233,6 +245,8 @@ class MultiphasePasses {
   /// Sets the walls' thermal fields from the case (after the particles are built).
   void start(System& s) {
     if (!s.cfg.heat.enabled) return;
+    if (plan_.particle_viscosity)
+      for (std::size_t i = 0; i < s.fluid.size(); ++i) s.fluid.mu[i] = viscosity_law_[static_cast<std::size_t>(s.fluid.phase[i])].at(s.fluid.T[i]);
     WallSet<D>& w = s.walls;
     for (std::size_t k = 0; k < w.size(); ++k) {
       const int side = w.thermal_side[k];
@@ -260,6 +274,7 @@ class MultiphasePasses {
     bool flow = true;   // false: conduction only (solids), no force passes
     bool kept = true;   // fluid pairs kept by the density pass (summation), else the lists (continuity)
     bool full_stress = false;  // the viscosity-jump gradients before the forces
+    bool particle_viscosity = false;  // a phase's viscosity follows the temperature: μ per particle
     PressureForm pressure = PressureForm::HuAdams;
     SharpnessForm sharpness = SharpnessForm::None;
     TensionForm tension = TensionForm::None;
@@ -283,6 +298,8 @@ class MultiphasePasses {
       return p;
     }
     p.full_stress = cfg.viscous_term == ViscousTerm::FullStress && p.kept;
+    for (const auto& ph : cfg.phases) p.particle_viscosity = p.particle_viscosity || (cfg.heat.enabled && ph.viscosity_follows_temperature());
+    SPHASE_REQUIRE(!(p.particle_viscosity && p.full_stress), "internal: the full viscous stress with a viscosity law");
     // The difference form: with one phase Monaghan's (no interface terms); with several the
     // density-weighted term in its difference form (a run-time flag of that term).
     const bool monaghan = cfg.pressure_term == PressureTerm::Difference && !interfaces;
@@ -310,15 +327,23 @@ class MultiphasePasses {
   static void for_each_force_pass(const ForcePlan& p, F&& f) {
     constexpr Pairs K = Pairs::Kept, L = Pairs::List, N = Pairs::None;
     if (p.flow) {
-      auto core = [&]<class... T>() {
+      // The pressure form with the viscous term of the phase tables or of each particle's μ.
+      auto with_src = [&]<class... T>() {
         if (p.kept) f.template operator()<K, K, T...>();
         else f.template operator()<L, K, T...>();
       };
+      auto core = [&]<class... P>() {
+        if (p.particle_viscosity) with_src.template operator()<P..., ViscousParticle>();
+        else with_src.template operator()<P..., Viscous>();
+      };
       switch (p.pressure) {
-        case PressureForm::Projection: f.template operator()<K, K, Viscous>(); break;
-        case PressureForm::HuAdams: core.template operator()<Pressure, Viscous>(); break;
-        case PressureForm::Weighted: core.template operator()<PressureWeighted, Viscous>(); break;
-        case PressureForm::Difference: core.template operator()<PressureDifference, Viscous>(); break;
+        case PressureForm::Projection:
+          if (p.particle_viscosity) f.template operator()<K, K, ViscousParticle>();
+          else f.template operator()<K, K, Viscous>();
+          break;
+        case PressureForm::HuAdams: core.template operator()<Pressure>(); break;
+        case PressureForm::Weighted: core.template operator()<PressureWeighted>(); break;
+        case PressureForm::Difference: core.template operator()<PressureDifference>(); break;
       }
       auto fluid_only = [&]<class T>() {
         if (p.kept) f.template operator()<K, N, T>();
@@ -366,8 +391,10 @@ class MultiphasePasses {
     }
     const Real da = s.cfg.cfl * h / (c + std::sqrt(scan.vmax2));
     if (da < dt) { dt = da; s.limit = c > 0 ? StepLimit::Acoustic : StepLimit::Advective; }
-    if (nu_max_ > 0) {
-      const Real dv = s.cfg.viscous_factor * h * h / nu_max_;
+    // The particles' own μ/ρ0 where a viscosity follows the temperature; else the phases'.
+    const Real nu_max = plan_.particle_viscosity ? scan.nu_max : nu_max_;
+    if (nu_max > 0) {
+      const Real dv = s.cfg.viscous_factor * h * h / nu_max;
       if (dv < dt) { dt = dv; s.limit = StepLimit::Viscous; }
     }
     if (scan.amax2 > 0) {
@@ -559,7 +586,7 @@ class MultiphasePasses {
     PairPass<D, A, B, First, Rest...> pass;
     const std::tuple<First, Rest...> terms{make_term<First>(s.cfg), make_term<Rest>(s.cfg)...};
     FluidSet<D>& f = s.fluid;
-    if constexpr (std::is_same_v<First, Viscous> || sizeof...(Rest) > 0) {
+    if constexpr (std::is_same_v<First, Viscous> || std::is_same_v<First, ViscousParticle> || sizeof...(Rest) > 0) {
       const bool full_stress = plan_.full_stress;
       const Real weight = weight_;
       const ReferenceTemperature<D> t_ref = t_ref_;
@@ -598,14 +625,18 @@ class MultiphasePasses {
     Real amount = 0;  // ½ Δt [s]
     Real* H = nullptr; Real* T = nullptr; const Real* dHdt = nullptr; const std::int32_t* phase = nullptr;
     const Real* inv_c = nullptr;
+    Real* mu = nullptr;  // with a viscosity law: μ = μ_phase(T) follows the temperature
+    const ViscosityLawPiecewiseLinear* law = nullptr;
     SPHASE_INLINE void kick(std::size_t i) const {
       H[i] += amount * dHdt[i];
       T[i] = H[i] * inv_c[phase[i]];
+      if (mu) mu[i] = law[phase[i]].at(T[i]);
     }
   };
   HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
-    return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), inv_c_.data()};
+    return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), inv_c_.data(),
+            plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data()};
   }
 
   // Wall temperatures and conductivities at time t, before the passes. Every wall particle is a
@@ -740,6 +771,8 @@ class MultiphasePasses {
       return pressure;
     } else if constexpr (std::is_same_v<T, Viscous>) {
       return Viscous{mu_pair_.data(), mu_.data(), nph, eta2_, viscous_volume_scale_};
+    } else if constexpr (std::is_same_v<T, ViscousParticle>) {
+      return ViscousParticle{eta2_, viscous_volume_scale_};
     } else if constexpr (std::is_same_v<T, Sharpness>) {
       return Sharpness{cfg.interface_sharpness};
     } else if constexpr (std::is_same_v<T, NoPenetration>) {
@@ -763,14 +796,16 @@ class MultiphasePasses {
   struct ScanLimits {
     const VecD* x; const VecD* v; const VecD* a; const Real* rho; const std::int32_t* phase;
     const TaitEos* eos; Real max_dev, vlimit2;
-    const Real* T;  // nullptr without heat transfer
+    const Real* T;   // nullptr without heat transfer
+    const Real* mu;  // nullptr unless a viscosity follows the temperature
   };
   ScanLimits scan_limits(const System& s, Real speed_limit) const {
     const FluidSet<D>& f = s.fluid;
     // A conduction-only case keeps its particles and densities: no density check.
     const Real max_dev = s.cfg.heat.conduction_only ? std::numeric_limits<Real>::infinity() : s.cfg.max_density_deviation;
     return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), max_dev,
-            speed_limit * speed_limit, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr};
+            speed_limit * speed_limit, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr,
+            plan_.particle_viscosity ? f.mu.data() : nullptr};
   }
   SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {
     const Real v2 = norm2(l.v[i]);
@@ -780,6 +815,7 @@ class MultiphasePasses {
     bool ok = std::isfinite(dev) && std::isfinite(v2) && std::isfinite(norm2(l.x[i]));
     ok = ok && dev <= l.max_dev && v2 <= l.vlimit2;
     if (l.T) ok = ok && std::isfinite(l.T[i]);
+    if (l.mu) scan.nu_max = std::max(scan.nu_max, l.mu[i] / l.eos[l.phase[i]].rho0);
     if (!ok) scan.first_bad = std::min(scan.first_bad, i);
   }
   // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
@@ -811,6 +847,7 @@ class MultiphasePasses {
     {
       all.vmax2 = std::max(all.vmax2, mine.vmax2);
       all.amax2 = std::max(all.amax2, mine.amax2);
+      all.nu_max = std::max(all.nu_max, mine.nu_max);
       all.first_bad = std::min(all.first_bad, mine.first_bad);
     }
   }
@@ -829,6 +866,8 @@ class MultiphasePasses {
  private:
   std::vector<TaitEos> eos_;
   std::vector<Real> mu_;
+  std::vector<std::vector<Real>> law_points_;  // per phase: temperatures, viscosities of its μ(T)
+  std::vector<ViscosityLawPiecewiseLinear> viscosity_law_;  // per phase, with a viscosity law
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
   Real sigma_ = 0, tension_rho_min_ = 0;  // surface tension of the phase pair [N/m], its smaller density

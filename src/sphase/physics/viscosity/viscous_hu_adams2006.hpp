@@ -17,7 +17,7 @@ namespace sphase {
 
 struct ViscousHuAdams2006 {
   /// Inter-particle viscosity: harmonic mean 2 μ_a μ_b/(μ_a + μ_b) [Pa s].
-  static Real pair_viscosity(Real mu_a, Real mu_b) {
+  SPHASE_INLINE static Real pair_viscosity(Real mu_a, Real mu_b) {
     const Real s = mu_a + mu_b;
     return s > 0 ? 2 * mu_a * mu_b / s : 0;
   }
@@ -54,6 +54,32 @@ struct ViscousHuAdams2006 {
     SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
       if (!w.template get<wall_field::no_slip>(k)) return {};
       return Sums<D, sums>(pair_force(mu[a.phase], a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
+                                         Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))));
+    }
+  };
+
+  /// The same term with each particle's own viscosity (fluid_field::mu: a viscosity that
+  /// follows the temperature): the pair takes the harmonic mean 2 μ_a μ_b/(μ_a + μ_b) of the
+  /// two particles, a no-slip wall pair the fluid particle's μ_a.
+  template <int D>
+  struct ParticleTerm {
+    using reads = FieldList<fluid_field::v, fluid_field::vol, fluid_field::mu>;
+    using wall_reads = FieldList<wall_field::v_ghost, wall_field::vol, wall_field::no_slip>;
+    using sums = SumList<sum::force>;
+    Real eta2;              // (0.01 h)² [m²]
+    Real volume_scale = 1;  // s0 [-]
+
+    struct Particle { Vec<D> v; Real vol, mu; };
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      return {f.template get<fluid_field::v>(i), volume_scale * f.template get<fluid_field::vol>(i), f.template get<fluid_field::mu>(i)};
+    }
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Vec<D> f = pair_force(pair_viscosity(a.mu, b.mu), a.vol, b.vol, g.r2 * g.f, g.r2, eta2, Vec<D>(a.v - b.v));
+      return {Sums<D, sums>(f), Sums<D, sums>(-f)};
+    }
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t k, const PairGeometry<D>& g) const {
+      if (!w.template get<wall_field::no_slip>(k)) return {};
+      return Sums<D, sums>(pair_force(a.mu, a.vol, w.template get<wall_field::vol>(k), g.r2 * g.f, g.r2, eta2,
                                          Vec<D>(a.v - w.template get<wall_field::v_ghost>(k))));
     }
   };
