@@ -32,6 +32,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.normal[i] = Vec<2>{{7 + k, 0}};
     f.unit_normal[i] = Vec<2>{{0, 8 + k}};
     f.curvature[i] = 9 + k;
+    f.surface_force[i] = Vec<2>{{0, 17 + k}};
     f.gauge[i] = 10 + k;
     f.correction[i] = 11 + k;
     f.id[i] = static_cast<std::int64_t>(100 + i);
@@ -61,13 +62,14 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.normal[k][0], 7 + o);
     EXPECT_EQ(f.unit_normal[k][1], 8 + o);
     EXPECT_EQ(f.curvature[k], 9 + o);
+    EXPECT_EQ(f.surface_force[k][1], 17 + o);
     EXPECT_EQ(f.gauge[k], 10 + o);
     EXPECT_EQ(f.correction[k], 11 + o);
     EXPECT_EQ(f.id[k], static_cast<std::int64_t>(100 + old_of[k]));
   }
   int fields = 0;
   f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
-  EXPECT_EQ(fields, 24);  // the test covers every declared field
+  EXPECT_EQ(fields, 25);  // the test covers every declared field
 }
 
 TEST(Gravity, RampsFromZeroToFullValue) {

@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
 #include <numbers>
 #include <vector>
 
+#include "sphase/cases/lattice_fill.hpp"
 #include "sphase/engine/solver.hpp"
+#include "sphase/io/case_config.hpp"
 #include "sphase/kernels/kernels.hpp"
 #include "wcsph_test_support.hpp"
 
@@ -293,4 +298,104 @@ TEST(LaplaceEquilibriumStart, DropStartsAtItsLaplaceJumpInTheSolver) {
   c.equilibrium_start = false;
   Solver2 u(c, fl, {});
   for (std::size_t i = 0; i < u.fluid().size(); ++i) EXPECT_NEAR(u.fluid().p[i], pb, 1e-9 * pb);
+}
+
+// Three phases, one surface-tension coefficient per phase pair: two drops of different liquids
+// (σ = 1 and 0.5 N/m against the gas, R = 0.15) in a gas, densities and viscosities equal,
+// periodic box 1.2 × 0.6 at 80 particles per unit. Each drop's pressure jump (the mean over
+// its inner half minus the gas far from both, averaged over t ∈ [1.5, 2]) within 2 % of its own
+// σ/R (the square droplet's Laplace jump is within 0.6 % at this resolution).
+TEST(SurfaceTension, EachDropOfAThreePhaseCaseMeetsItsOwnLaplaceJump) {
+  const std::string text = R"(name = "two_drops"
+dimension = 2
+[domain]
+min = [0.0, 0.0]
+max = [1.2, 0.6]
+[domain.boundary]
+x_min = "periodic"
+x_max = "periodic"
+y_min = "periodic"
+y_max = "periodic"
+[particles]
+spacing = 0.0125
+smoothing_length_ratio = 1.5
+[[phase]]
+name = "gas"
+density = 1.0
+kinematic_viscosity = 0.1414
+[[phase]]
+name = "oil"
+density = 1.0
+kinematic_viscosity = 0.1414
+[[phase]]
+name = "water"
+density = 1.0
+kinematic_viscosity = 0.1414
+[eos]
+sound_speed = 20.0
+background_pressure = 10.0
+[interface]
+[[interface.surface_tension]]
+phases = ["oil", "gas"]
+coefficient = 1.0
+[[interface.surface_tension]]
+phases = ["water", "gas"]
+coefficient = 0.5
+[[region]]
+phase = "gas"
+shape = "box"
+min = [0.0, 0.0]
+max = [1.2, 0.6]
+[[region]]
+phase = "oil"
+shape = "ball"
+centre = [0.3, 0.3]
+radius = 0.15
+[[region]]
+phase = "water"
+shape = "ball"
+centre = [0.9, 0.3]
+radius = 0.15
+[time]
+end = 2.0
+)";
+  io::CaseDocument doc = io::CaseDocument::from_string(text, "two_drops.toml");
+  const SimulationConfig c = io::read_case(doc);
+  auto s = std::make_unique<CaseSolver<2, WendlandC2<2>>>(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  const double radius = 0.15;
+  const Vec<2> centre[2] = {Vec<2>{{0.3, 0.3}}, Vec<2>{{0.9, 0.3}}};
+  const double sigma[2] = {1.0, 0.5};
+  double jump[2] = {0, 0};
+  int samples = 0;
+  while (s->time() < c.t_end - 1e-12) {
+    s->clip_dt_to(c.t_end);
+    s->step();
+    if (s->time() < 1.5) continue;
+    const FluidSet<2>& f = s->fluid();
+    double p_in[2] = {0, 0}, p_gas = 0;
+    int n_in[2] = {0, 0}, n_gas = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double r0 = norm(s->box().min_image(f.x[i] - centre[0])), r1 = norm(s->box().min_image(f.x[i] - centre[1]));
+      if (r0 < 0.5 * radius) { p_in[0] += f.p[i]; ++n_in[0]; }
+      if (r1 < 0.5 * radius) { p_in[1] += f.p[i]; ++n_in[1]; }
+      if (r0 > 1.6 * radius && r1 > 1.6 * radius) { p_gas += f.p[i]; ++n_gas; }
+    }
+    ASSERT_GT(n_gas, 50);
+    for (int k = 0; k < 2; ++k) jump[k] += p_in[k] / n_in[k] - p_gas / n_gas;
+    ++samples;
+  }
+  for (int k = 0; k < 2; ++k) {
+    jump[k] /= samples;
+    std::printf("drop %d: pressure jump %.5g against sigma/R = %.5g (%+.2f %%)\n", k, jump[k], sigma[k] / radius,
+                100 * (jump[k] / (sigma[k] / radius) - 1));
+    EXPECT_NEAR(jump[k], sigma[k] / radius, 0.02 * sigma[k] / radius) << "drop " << k;
+  }
+  // Each drop stays a drop of its own liquid: no particle changed phase, the drops' centroids stay.
+  for (int k = 0; k < 2; ++k) {
+    Vec<2> sum{};
+    int n = 0;
+    for (std::size_t i = 0; i < s->fluid().size(); ++i)
+      if (s->fluid().phase[i] == k + 1) { sum += s->fluid().x[i]; ++n; }
+    EXPECT_LT(norm(Vec<2>(sum / static_cast<double>(n) - centre[k])), 0.01) << "drop " << k;
+  }
 }

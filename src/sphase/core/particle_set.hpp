@@ -47,6 +47,7 @@ namespace sphase {
   X(normal, VecD, "1/m", "interface_normal", "interface normal n = grad c~ (eq. 26); 0 where unreliable (Morris 2000)") \
   X(unit_normal, VecD, "-", "unit_normal", "n / |n| where n is reliable, else 0")                   \
   X(curvature, Real, "1/m", "curvature", "interface curvature kappa = -div(unit normal) (eq. 27)")  \
+  X(surface_force, VecD, "N", "", "CSF force sigma kappa n V of the particle, summed over its phase pairs (eq. 28)") \
   /* Projection schemes (engine/schemes/isph_projection.hpp): */                               \
   X(gauge, Real, "Pa", "gauge_potential", "gauge potential phi of the gauge projection: the pressure increment of the step") \
   X(correction, Real, "Pa", "", "potential of the density-correction projection (within a step)") \

@@ -49,7 +49,7 @@ struct PhaseConfig {
   Real expansion = 0;      // thermal expansion coefficient β [1/K]
   // A viscosity that follows the temperature (with [heat]): μ(T) piecewise linear through the
   // points (law_temperature[k], law_viscosity[k]), constant beyond the ends; empty: μ = viscosity.
-  std::vector<Real> law_temperature, law_viscosity;  // [K], [Pa s]
+  std::vector<Real> law_temperature{}, law_viscosity{};  // [K], [Pa s]
   bool viscosity_follows_temperature() const { return !law_viscosity.empty(); }
 };
 
@@ -135,7 +135,11 @@ struct SimulationConfig {
   std::vector<SurfaceTensionConfig> surface_tension;  // per phase pair; empty: off
   SurfaceTensionModel surface_tension_model = SurfaceTensionModel::CsfMorris2000;
   Real normal_threshold = 0.01;  // ε of the Morris (2000) criterion |n| > ε/h for a reliable normal [-]
-  bool has_surface_tension() const { return !surface_tension.empty() && surface_tension.front().coefficient > 0; }
+  bool has_surface_tension() const {
+    for (const auto& st : surface_tension)
+      if (st.coefficient > 0) return true;
+    return false;
+  }
 
   std::vector<Real> gravity;     // [m/s²]
   Real gravity_ramp_time = 0;    // [s]

@@ -23,6 +23,7 @@
 #include "sphase/engine/solver_state.hpp"
 #include "sphase/kernels/kernels.hpp"
 #include "sphase/physics/buoyancy/boussinesq.hpp"
+#include "sphase/physics/heat/enthalpy_law_sensible.hpp"
 
 namespace sphase {
 
@@ -270,7 +271,7 @@ class Solver {
       SPHASE_REQUIRE(lattice.temperature.size() == lattice.x.size(), "internal: no initial temperatures");
       for (std::size_t i = 0; i < lattice.x.size(); ++i) {
         f.T[i] = lattice.temperature[i];
-        f.H[i] = cfg.phases[f.phase[i]].heat_capacity * f.T[i];  // H = c T (no phase change)
+        f.H[i] = EnthalpyLawSensible::of(cfg.phases[f.phase[i]].heat_capacity).enthalpy(f.T[i]);
         f.dHdt[i] = 0;
       }
     }

@@ -349,11 +349,15 @@ void check_run_length(const SimulationConfig& c, Table& time, std::optional<Tabl
       limit = "thermal limit rho c h^2 / k, set by " + phases[kk].path() + ".conductivity";
     }
   }
-  if (c.has_surface_tension()) {
-    const SurfaceTensionConfig& st = c.surface_tension.front();
+  for (std::size_t q = 0; q < c.surface_tension.size(); ++q) {
+    const SurfaceTensionConfig& st = c.surface_tension[q];
+    if (!(st.coefficient > 0)) continue;
     const double rho_min = std::min(c.phases[st.phase_a].density, c.phases[st.phase_b].density);
     const double dc = 0.25 * std::sqrt(rho_min * h * h * h / (2 * pi * st.coefficient));
-    if (dc < dt0) { dt0 = dc; limit = "capillary limit sqrt(rho h^3 / (2 pi sigma)), set by interface.surface_tension[0].coefficient"; }
+    if (dc < dt0) {
+      dt0 = dc;
+      limit = "capillary limit sqrt(rho h^3 / (2 pi sigma)), set by interface.surface_tension[" + std::to_string(q) + "].coefficient";
+    }
   }
   if (c.dt_max > 0 && c.dt_max < dt0) {
     dt0 = c.dt_max;
@@ -583,11 +587,14 @@ void read_surface_tension(Table& itf, SimulationConfig& c, const std::vector<std
     st.phase_a = phase_index.at(ph[0]);
     st.phase_b = phase_index.at(ph[1]);
     st.coefficient = t.real("coefficient", {}, Range::between(0.0, kLargest));
-    if (!c.surface_tension.empty())
-      t.fail("phases", "surface tension is supported for one phase pair; a second pair is given");
-    if (c.phases.size() > 2)
-      t.fail("phases", "surface tension is supported in cases of two phases; this case defines " +
-                           std::to_string(c.phases.size()));
+    // One coefficient per phase pair, for any number of phases (the CSF force of each pair acts
+    // on the particles of its two phases).
+    for (const auto& other : c.surface_tension)
+      if ((other.phase_a == st.phase_a && other.phase_b == st.phase_b) || (other.phase_a == st.phase_b && other.phase_b == st.phase_a))
+        t.fail("phases", "the phase pair '" + ph[0] + "', '" + ph[1] + "' is given twice (one coefficient per pair)");
+    if (!c.surface_tension.empty() && c.surface_tension_model == SurfaceTensionModel::CapillaryStressHuAdams2006)
+      t.fail("phases", "the capillary stress (surface_tension_model = \"capillary_stress_hu_adams2006\") is implemented for one "
+                       "phase pair; a second pair is given: use \"csf_morris2000\"");
     if (st.coefficient > 0 && c.density != DensityMethod::Summation)
       t.fail("coefficient", "surface tension needs particles.density = \"summation\" (the smoothed colour is taken in "
                             "the number-density pass)");

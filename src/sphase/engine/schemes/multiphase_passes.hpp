@@ -51,6 +51,7 @@
 #include "sphase/physics/eos/tait.hpp"
 #include "sphase/physics/heat/conduction_cleary_monaghan1999.hpp"
 #include "sphase/physics/heat/conduction_cleary_monaghan1999_corrected.hpp"
+#include "sphase/physics/heat/enthalpy_law_sensible.hpp"
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_difference_monaghan1992.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
@@ -112,6 +113,7 @@ class MultiphasePasses {
   using ColourDensityPass = PairPass<D, Pairs::ListKeep, Pairs::ListKeep, NumberDensity, Colour>;
   using TemperatureGradientPass = PairPass<D, Pairs::Kept, Pairs::None, TemperatureGradient>;  // corrected conduction
   using NormalPass = PairPass<D, Pairs::Kept, Pairs::None, Normal>;
+  using ColourPass = PairPass<D, Pairs::Kept, Pairs::None, Colour>;  // the colour of a second (third, ...) phase pair
   using CurvaturePass = PairPass<D, Pairs::Kept, Pairs::None, Curvature>;
   // The full viscous stress: ∇u and ∇μ over the kept pairs, before the force pass.
   using JumpGradientPass = PairPass<D, Pairs::Kept, Pairs::None, JumpGradient>;
@@ -206,17 +208,22 @@ class MultiphasePasses {
         viscosity_law_.push_back({law_points_[2 * q].data(), law_points_[2 * q + 1].data(), law_points_[2 * q].size()});
     }
     if (cfg.has_surface_tension()) {
-      const SurfaceTensionConfig& st = cfg.surface_tension.front();
-      sigma_ = st.coefficient;
-      colour_phase_ = st.phase_a;
-      tension_rho_min_ = std::min(cfg.phases[st.phase_a].density, cfg.phases[st.phase_b].density);
+      // Each pair with σ > 0; the capillary time step from the pair of the largest σ/ρ_min.
+      for (const SurfaceTensionConfig& st : cfg.surface_tension) {
+        if (!(st.coefficient > 0)) continue;
+        tension_pairs_.push_back({st.phase_a, st.phase_b, st.coefficient});
+        const Real rho_min = std::min(cfg.phases[st.phase_a].density, cfg.phases[st.phase_b].density);
+        if (sigma_ == 0 || st.coefficient * tension_rho_min_ > sigma_ * rho_min) {
+          sigma_ = st.coefficient;
+          tension_rho_min_ = rho_min;
+        }
+      }
     }
     if (cfg.heat.enabled) {
       const HeatConfig& heat = cfg.heat;
       for (const auto& ph : cfg.phases) {
         k_.push_back(ph.conductivity);
-        inv_c_.push_back(1 / ph.heat_capacity);
-        heat_capacity_.push_back(ph.heat_capacity);
+        enthalpy_law_.push_back(EnthalpyLawSensible::of(ph.heat_capacity));
         beta_boussinesq_.push_back(heat.buoyancy == HeatConfig::Buoyancy::Boussinesq ? ph.expansion : 0);
         beta_reference_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? ph.expansion : 0);
         // Non-Boussinesq without the weight: ρ0 g and its hydrostatic pressure are split off.
@@ -418,8 +425,6 @@ class MultiphasePasses {
     ColourDensityPass colour_density;
     StatePass state;
     TemperatureGradientPass temperature_gradient;
-    NormalPass normal;
-    CurvaturePass curvature;
     JumpGradientPass jump;
     WallPass wall;
     WallScatterPass<D, WallExtrapolationThermal> thermal_wall;
@@ -455,8 +460,7 @@ class MultiphasePasses {
     if (!plan.kept) fp.state.prepare(ctx);
     else if (tension) fp.colour_density.prepare(ctx);
     else fp.density.prepare(ctx);
-    if (tension) fp.normal.prepare(ctx);
-    if (plan.tension == TensionForm::Csf) fp.curvature.prepare(ctx);
+    interface_pairs_.store(0, std::memory_order_relaxed);
     if (plan.full_stress) fp.jump.prepare(ctx);
     if (plan.heat == HeatForm::Corrected) fp.temperature_gradient.prepare(ctx);
     const std::size_t slots = plan.flow && nph > 1 ? nph + 1 : 1;
@@ -481,8 +485,7 @@ class MultiphasePasses {
       for_each_force_pass(plan, [&]<Pairs A, Pairs B, class... T>() { run_force_pass<A, B, T...>(s, ctx, in); });
     }
     s.pairs = !plan.kept ? fp.state.pairs() : tension ? fp.colour_density.pairs() : fp.density.pairs();
-    if (tension) s.pairs += fp.normal.pairs();
-    if (plan.tension == TensionForm::Csf) s.pairs += fp.curvature.pairs();
+    s.pairs += interface_pairs_.load(std::memory_order_relaxed);
     if (plan.full_stress) s.pairs += fp.jump.pairs();
     if (plan.heat == HeatForm::Corrected) s.pairs += fp.temperature_gradient.pairs();
     s.pairs += heat ? fp.thermal_wall.pairs() : fp.wall.pairs();
@@ -504,26 +507,57 @@ class MultiphasePasses {
       return;
     }
     if (plan.tension != TensionForm::None) {
-      const std::tuple<NumberDensity, Colour> terms{NumberDensity{w_self_}, Colour{colour_phase_, w_self_}};
+      // One phase pair after the other, the last first (its colour in the density pass), so
+      // that the interface fields left for output are those of the first pair: colour,
+      // normals [, curvature and its CSF force σ κ n V added to the particles of the pair].
+      const std::size_t np = tension_pairs_.size();
+      const TensionPair& last = tension_pairs_.back();
+      const std::tuple<NumberDensity, Colour> terms{NumberDensity{w_self_}, Colour{last.a, last.b, w_self_}};
+      auto colour_finish = [&](std::size_t i, const auto& sum) {
+        f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
+      };
       front_.colour_density.run(ctx, terms, [&](std::size_t i, const auto& sum) {
         set_density(f, i, sum.template get<sum::number_density>());
         if (in.pressure) f.p[i] = pressure_of(f, eos, i);
-        f.colour[i] = CsfMorris2000::smoothed_colour(sum.template get<sum::colour_weight>(), sum.template get<sum::fluid_weight>());
+        colour_finish(i, sum);
       });
       const Real normal_threshold = s.cfg.normal_threshold, h = s.kernel.h;
-      front_.normal.run(ctx, std::tuple<Normal>{Normal{}}, [&](std::size_t i, const auto& sum) {
-        const VecD n = sum.template get<sum::colour_gradient>();
-        const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
-        f.normal[i] = ok ? n : VecD{};
-        f.unit_normal[i] = ok ? n / norm(n) : VecD{};
-      });
-      if (plan.tension == TensionForm::Csf)
-        front_.curvature.run(ctx, std::tuple<Curvature>{Curvature{w_self_}}, [&](std::size_t i, const auto& sum) {
+      std::uint64_t np_pairs = 0;
+      for (std::size_t q = np; q-- > 0;) {
+        const TensionPair& tp = tension_pairs_[q];
+        // Passes over the kept pairs need no preparation: one instance per thread.
+        if (q + 1 < np) {
+          ColourPass colour;
+          colour.run(ctx, std::tuple<Colour>{Colour{tp.a, tp.b, w_self_}}, colour_finish);
+          np_pairs += colour.pairs();
+        }
+        NormalPass normal;
+        normal.run(ctx, std::tuple<Normal>{Normal{}}, [&](std::size_t i, const auto& sum) {
+          const VecD n = sum.template get<sum::colour_gradient>();
+          const bool ok = CsfMorris2000::reliable(n, normal_threshold, h);
+          f.normal[i] = ok ? n : VecD{};
+          f.unit_normal[i] = ok ? n / norm(n) : VecD{};
+        });
+        np_pairs += normal.pairs();
+        if (plan.tension != TensionForm::Csf) continue;
+        CurvaturePass curvature;
+        curvature.run(ctx, std::tuple<Curvature>{Curvature{w_self_}}, [&](std::size_t i, const auto& sum) {
           // Only where the particle's own normal is reliable (elsewhere n = 0 and no force acts).
           f.curvature[i] = norm2(f.unit_normal[i]) > 0 ? CsfMorris2000::curvature(sum.template get<sum::normal_divergence>(),
                                                                                    sum.template get<sum::reliable_weight>())
                                                        : Real(0);
         });
+        np_pairs += curvature.pairs();
+        const std::size_t n = f.size();
+        const bool first = q + 1 == np;
+        #pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool member = f.phase[i] == tp.a || f.phase[i] == tp.b;
+          const VecD force = member ? CsfMorris2000::force<D>(tp.sigma, f.curvature[i], f.normal[i], f.vol[i]) : VecD{};
+          f.surface_force[i] = first ? force : f.surface_force[i] + force;
+        }
+      }
+      interface_pairs_.fetch_add(np_pairs, std::memory_order_relaxed);
     } else {
       front_.density.run(ctx, std::tuple<NumberDensity>{NumberDensity{w_self_}}, [&](std::size_t i, const auto& sum) {
         set_density(f, i, sum.template get<sum::number_density>());
@@ -624,18 +658,18 @@ class MultiphasePasses {
     bool on = false;
     Real amount = 0;  // ½ Δt [s]
     Real* H = nullptr; Real* T = nullptr; const Real* dHdt = nullptr; const std::int32_t* phase = nullptr;
-    const Real* inv_c = nullptr;
+    const EnthalpyLawSensible* enthalpy_law = nullptr;  // per phase
     Real* mu = nullptr;  // with a viscosity law: μ = μ_phase(T) follows the temperature
     const ViscosityLawPiecewiseLinear* law = nullptr;
     SPHASE_INLINE void kick(std::size_t i) const {
       H[i] += amount * dHdt[i];
-      T[i] = H[i] * inv_c[phase[i]];
+      T[i] = enthalpy_law[phase[i]].temperature(H[i]);
       if (mu) mu[i] = law[phase[i]].at(T[i]);
     }
   };
   HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
-    return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), inv_c_.data(),
+    return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), enthalpy_law_.data(),
             plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data()};
   }
 
@@ -779,9 +813,9 @@ class MultiphasePasses {
       const Real h = cfg.h_over_dx * cfg.dx;
       return NoPenetration{cfg.interface_sharpness, h * h};
     } else if constexpr (std::is_same_v<T, SurfaceTension>) {
-      return SurfaceTension{sigma_};
+      return SurfaceTension{};
     } else if constexpr (std::is_same_v<T, CapillaryStress>) {
-      return CapillaryStress{sigma_};
+      return CapillaryStress{tension_pairs_.front().sigma};  // one pair (io/case_config.cpp)
     } else if constexpr (std::is_same_v<T, Shifting> || std::is_same_v<T, ShiftingInterfaces>) {
       return T{};
     } else if constexpr (std::is_same_v<T, ConductionCorrected>) {
@@ -870,12 +904,15 @@ class MultiphasePasses {
   std::vector<ViscosityLawPiecewiseLinear> viscosity_law_;  // per phase, with a viscosity law
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
-  Real sigma_ = 0, tension_rho_min_ = 0;  // surface tension of the phase pair [N/m], its smaller density
-  std::int32_t colour_phase_ = 0;         // the pair's first phase (colour 1)
+  struct TensionPair { std::int32_t a, b; Real sigma; };  // colour 1 in phase a, 0 in b; σ [N/m]
+  std::vector<TensionPair> tension_pairs_;
+  Real sigma_ = 0, tension_rho_min_ = 0;  // σ and the smaller density of the pair that limits the capillary step
+  std::atomic<std::uint64_t> interface_pairs_{0};  // pair interactions of the interface passes of the last evaluation
   Gravity<D> gravity_;
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
   // Heat transfer.
-  std::vector<Real> k_, k_pair_, inv_c_, heat_capacity_;  // conductivity, harmonic mean per phase pair, 1/c, c
+  std::vector<Real> k_, k_pair_;  // conductivity, harmonic mean per phase pair
+  std::vector<EnthalpyLawSensible> enthalpy_law_;  // per phase: T(H)
   std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
   std::vector<Real> rho_balanced_;  // per phase: ρ0 where its weight is split off (non-Boussinesq, no weight), else 0
   Real weight_ = 1;

@@ -43,22 +43,27 @@ struct CsfMorris2000 {
   template <int D>
   SPHASE_INLINE static Vec<D> force(Real sigma, Real kappa, const Vec<D>& n, Real vol) { return (sigma * kappa * vol) * n; }
 
-  /// Density pass: Σ_b c_b W_ab and Σ_b W_ab over fluid pairs and the self term.
+  /// Colour sums of one phase pair (a, b): Σ_b c_b W_ab and Σ_b W_ab over the neighbours of the
+  /// pair's two phases (a neighbour of a third phase counts in neither), and the self term. In
+  /// the density pass (the first pair) or a pass of its own over the kept pairs (the others).
+  /// With two phases every neighbour is of the pair: Σ_b W_ab over all.
   template <int D>
   struct ColourTerm {
     using reads = FieldList<fluid_field::phase>;
     using sums = SumList<sum::colour_weight, sum::fluid_weight>;
     static constexpr bool needs_fluid_w = true;  // the pass keeps W for the curvature pass
     std::int32_t colour_phase;  // the pair's first phase: c = 1
+    std::int32_t other_phase;   // its second phase: c = 0
     Real w_self;                // W(0) [1/m^D]
 
-    struct Particle { Real c; };
+    struct Particle { Real c, in; };  // colour, and 1 for a particle of the pair's phases
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
-      return {f.template get<fluid_field::phase>(i) == colour_phase ? Real(1) : Real(0)};
+      const std::int32_t ph = f.template get<fluid_field::phase>(i);
+      return {ph == colour_phase ? Real(1) : Real(0), ph == colour_phase || ph == other_phase ? Real(1) : Real(0)};
     }
     SPHASE_INLINE Sums<D, sums> self(const Particle& a) const { return Sums<D, sums>(a.c * w_self, w_self); }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
-      return {Sums<D, sums>(b.c * g.w, g.w), Sums<D, sums>(a.c * g.w, g.w)};
+      return {Sums<D, sums>(b.c * g.w, b.in * g.w), Sums<D, sums>(a.c * g.w, a.in * g.w)};
     }
   };
 
@@ -101,18 +106,18 @@ struct CsfMorris2000 {
     }
   };
 
-  /// Force pass: the CSF force as a per-particle term (no pair part).
+  /// Force pass: the CSF force as a per-particle term (no pair part), σ κ n V of every phase
+  /// pair the particle belongs to, summed in the interface passes (fluid_field::surface_force).
   template <int D>
   struct ForceTerm {
-    using reads = FieldList<fluid_field::normal, fluid_field::curvature, fluid_field::vol>;
+    using reads = FieldList<fluid_field::surface_force>;
     using sums = SumList<sum::force>;
-    Real sigma;  // [N/m]
 
-    struct Particle { Vec<D> n; Real kappa, vol; };
+    struct Particle { Vec<D> f; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
-      return {f.template get<fluid_field::normal>(i), f.template get<fluid_field::curvature>(i), f.template get<fluid_field::vol>(i)};
+      return {f.template get<fluid_field::surface_force>(i)};
     }
-    SPHASE_INLINE Sums<D, sums> self(const Particle& a) const { return Sums<D, sums>(force(sigma, a.kappa, a.n, a.vol)); }
+    SPHASE_INLINE Sums<D, sums> self(const Particle& a) const { return Sums<D, sums>(a.f); }
   };
 };
 
