@@ -699,7 +699,7 @@ SimulationConfig read_case(CaseDocument& doc) {
         sch->fail("pressure_filter", "is used only by scheme.name = \"isph_gps\", whose pressure accumulates over the steps; "
                                      "\"isph_pps\" solves for the pressure afresh every step");
       c.projection.solver = std::string(linear::method_name(linear::default_method(c.dim)));
-      if (auto ps = sch->optional_table("pressure_solver")) {
+      if (auto ps = std::optional<Table>(sch->table_or_empty("pressure_solver"))) {
         std::vector<std::string> methods;
         for (auto m : linear::method_names()) methods.emplace_back(m);
         c.projection.solver = ps->choice("method", methods, c.projection.solver);

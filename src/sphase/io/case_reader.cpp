@@ -1030,6 +1030,12 @@ std::optional<Table> Table::optional_table(std::string_view key) {
   return Table(state_, id);
 }
 
+Table Table::table_or_empty(std::string_view key) {
+  TableEntry& e = state_->tables[id_];
+  if (!lookup(e, key)) e.node->insert(key, toml::table{});
+  return *optional_table(key);
+}
+
 Table Table::table(std::string_view key) {
   if (auto t = optional_table(key)) return *t;
   const DocumentState& s = *state_;

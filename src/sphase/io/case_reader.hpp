@@ -135,6 +135,9 @@ class Table {
   Table table(std::string_view key);
   /// A sub-table if present.
   std::optional<Table> optional_table(std::string_view key);
+  /// A sub-table whose keys all have defaults: the table if present, else an empty one, so that
+  /// the defaults read from it are recorded with the run's parameters.
+  Table table_or_empty(std::string_view key);
   /// The entries of an array of tables ([[key]] or key = [{...}, ...]); empty if absent.
   /// Their paths are "key[0]", "key[1]", ...
   std::vector<Table> array_of_tables(std::string_view key);
