@@ -12,14 +12,14 @@
 #include "sphase/engine/solver.hpp"
 #include "sphase/io/case_config.hpp"
 #include "sphase/kernels/kernels.hpp"
-#include "sphase/physics/viscosity/viscosity_law_piecewise_linear.hpp"
+#include "sphase/physics/material/property_law_piecewise_linear.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
 using namespace sphase;
 
 TEST(ViscosityLaw, PiecewiseLinearAndConstantBeyondTheEnds) {
   const Real t[] = {0, 1, 3}, mu[] = {10, 30, 20};
-  const ViscosityLawPiecewiseLinear law{t, mu, 3};
+  const PropertyLawPiecewiseLinear law{t, mu, 3};
   EXPECT_DOUBLE_EQ(law.at(-5), 10);
   EXPECT_DOUBLE_EQ(law.at(0), 10);
   EXPECT_DOUBLE_EQ(law.at(0.25), 15);
@@ -28,7 +28,7 @@ TEST(ViscosityLaw, PiecewiseLinearAndConstantBeyondTheEnds) {
   EXPECT_DOUBLE_EQ(law.at(3), 20);
   EXPECT_DOUBLE_EQ(law.at(7), 20);
   const Real t1[] = {0}, mu1[] = {4};
-  EXPECT_DOUBLE_EQ((ViscosityLawPiecewiseLinear{t1, mu1, 1}.at(123)), 4);  // a constant phase
+  EXPECT_DOUBLE_EQ((PropertyLawPiecewiseLinear{t1, mu1, 1}.at(123)), 4);  // a constant phase
 }
 
 TEST(ViscosityLaw, ParticleTermIsTheTableTermForTheSameViscosities) {
@@ -146,4 +146,66 @@ end = 0.25
               umax, ymax, 100 * err / umax, 100 * err_mean / umax);
   EXPECT_LT(err, 0.02 * umax);
   EXPECT_GT(err_mean, 0.05 * umax);  // the law matters at this tolerance
+}
+
+TEST(ConductivityLaw, SteadySlabWithAConductivityThatFollowsTheTemperature) {
+  // Conduction only, walls at T = 0 (x = 0) and T = 1 (x = 1), periodic in y, k(T) = 1 + T: the steady profile
+  // has ∫₀ᵀ k dT = T + T²/2 linear in x (Kirchhoff), T(x) = √(1 + 3x) − 1. From T = x, run to
+  // t = 2, 2 diffusion times L²/α of the least conducting material (ρ c = 1). Within 1 % of the
+  // wall difference at every particle; the linear profile of a constant k misses by 8 %.
+  const std::string text = R"(name = "slab_k_of_T"
+dimension = 2
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 0.25]
+[domain.boundary]
+x_min = "no_slip"
+x_max = "no_slip"
+y_min = "periodic"
+y_max = "periodic"
+[domain.thermal]
+x_min = { temperature = 0.0 }
+x_max = { temperature = 1.0 }
+[particles]
+spacing = 0.025
+smoothing_length_ratio = 1.5
+[[phase]]
+name = "solid"
+density = 1.0
+heat_capacity = 1.0
+conductivity_law = { temperature = [0.0, 1.0], conductivity = [1.0, 2.0] }
+[heat]
+conduction_only = true
+initial_temperature = "x"
+[[region]]
+phase = "solid"
+shape = "box"
+min = [0.0, 0.0]
+max = [1.0, 0.25]
+[time]
+end = 2.0
+)";
+  io::CaseDocument doc = io::CaseDocument::from_string(text, "slab.toml");
+  const SimulationConfig c = io::read_case(doc);
+  auto s = std::make_unique<CaseSolver<2, WendlandC2<2>>>(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
+  // The thermal step follows the particles' largest k/(ρ c), at the hot wall (T → 1 − dx/2).
+  const double h = c.h_over_dx * c.dx;
+  EXPECT_EQ(s->step_limit(), StepLimit::Thermal);
+  EXPECT_NEAR(s->dt(), c.thermal_factor * h * h / (2 - 0.5 * c.dx), 1e-12);
+  while (s->time() < c.t_end - 1e-12) {
+    s->clip_dt_to(c.t_end);
+    s->step();
+  }
+  double err = 0, err_linear = 0;
+  const FluidSet<2>& f = s->fluid();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double x = f.x[i][0], exact = std::sqrt(1 + 3 * x) - 1;
+    err = std::max(err, std::abs(f.T[i] - exact));
+    err_linear = std::max(err_linear, std::abs(x - exact));
+    EXPECT_NEAR(f.k[i], 1 + f.T[i], 1e-12);
+  }
+  std::printf("slab with k(T): largest error %.3g %% of the wall difference (a constant k: %.3g %%)\n", 100 * err,
+              100 * err_linear);
+  EXPECT_LT(err, 0.01);
+  EXPECT_GT(err_linear, 0.05);
 }

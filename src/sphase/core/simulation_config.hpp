@@ -51,6 +51,9 @@ struct PhaseConfig {
   // points (law_temperature[k], law_viscosity[k]), constant beyond the ends; empty: μ = viscosity.
   std::vector<Real> law_temperature{}, law_viscosity{};  // [K], [Pa s]
   bool viscosity_follows_temperature() const { return !law_viscosity.empty(); }
+  // A conductivity that follows the temperature, k(T), the same way; empty: k = conductivity.
+  std::vector<Real> k_law_temperature{}, k_law_conductivity{};  // [K], [W/(m K)]
+  bool conductivity_follows_temperature() const { return !k_law_conductivity.empty(); }
 };
 
 /// Thermal condition of one wall side (beside its flow condition).

@@ -448,6 +448,10 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
     if (c.density != DensityMethod::Summation)
       heat->fail("conduction", "\"cleary_monaghan1999_corrected\" takes its temperature gradient from the number-density "
                                "summation's pass: set particles.density = \"summation\" (or use \"cleary_monaghan1999\")");
+    for (const auto& p : c.phases)
+      if (p.conductivity_follows_temperature())
+        heat->fail("conduction", "\"cleary_monaghan1999_corrected\" has not been made for a conductivity that follows the "
+                                 "temperature (phase '" + p.name + "' has a conductivity_law): use \"cleary_monaghan1999\"");
     if (c.phases.size() > 1)
       heat->fail("conduction", "\"cleary_monaghan1999_corrected\" is for one material: across a jump of conductivity the "
                                "temperature has a kink that its linear correction would smear; the case defines " +
@@ -565,6 +569,20 @@ void read_heat(SimulationConfig& c, Table& root, Table& dom, std::optional<Table
       for (int side = 0; side < 2; ++side)
         if (walls->has(sides[2 * d + side]))
           walls->fail(sides[2 * d + side], "a " + std::to_string(c.dim) + "-D case has no such side");
+}
+
+/// A property that follows the temperature, given as points: `temperature` (strictly
+/// increasing) and `values_key` (positive), piecewise linear between them.
+void read_piecewise_law(Table& law, const char* values_key, const char* what, const char* unit, const char* why_positive,
+                        std::vector<Real>& t, std::vector<Real>& v) {
+  t = law.reals("temperature", {}, {}, Range::between(-kLargest, kLargest));
+  v = law.reals(values_key, t.size(), {}, Range::between(0.0, kLargest));
+  if (t.size() < 2) law.fail("temperature", std::string("give at least two points of ") + what);
+  for (std::size_t q = 1; q < t.size(); ++q)
+    if (!(t[q] > t[q - 1]))
+      law.fail("temperature", "the temperatures must increase strictly (" + num(t[q - 1]) + " then " + num(t[q]) + ")");
+  for (double x : v)
+    if (!(x > 0)) law.fail(values_key, std::string("the values must be positive (") + why_positive + "): " + num(x) + " " + unit);
 }
 
 /// [[interface.surface_tension]] entries (phases = ["a", "b"], coefficient = σ) and the model keys.
@@ -730,7 +748,7 @@ SimulationConfig read_case(CaseDocument& doc) {
   // Heat transfer is on when the case has a [heat] table (read below, after the phases).
   std::optional<Table> heat = root.optional_table("heat");
   std::optional<Table> nondim = heat ? heat->optional_table("nondimensional") : std::nullopt;
-  const char* thermal_keys[] = {"conductivity", "heat_capacity", "thermal_expansion"};
+  const char* thermal_keys[] = {"conductivity", "heat_capacity", "thermal_expansion", "conductivity_law"};
 
   // Phases, in file order.
   std::map<std::string, int> phase_index;
@@ -759,32 +777,32 @@ SimulationConfig read_case(CaseDocument& doc) {
     else if (kin) p.viscosity = ph.real("kinematic_viscosity", {}, Range::non_negative()) * p.density;
     else if (!ph.has("viscosity_law")) p.viscosity = ph.real("viscosity", 0.0, Range::non_negative());
     if (ph.has("viscosity_law")) {
-      // μ(T) piecewise linear through given points (physics/viscosity/viscosity_law_piecewise_linear.hpp).
+      // μ(T) piecewise linear through given points (physics/material/property_law_piecewise_linear.hpp).
       if (dyn || kin) ph.fail("viscosity_law", std::string("give either 'viscosity_law' or '") + (dyn ? "viscosity" : "kinematic_viscosity") + "', not both");
       if (!heat || nondim)
         ph.fail("viscosity_law", "is a viscosity that follows the temperature: it needs a [heat] table with dimensional "
                                  "properties (not heat.nondimensional)");
       Table law = ph.table("viscosity_law");
-      p.law_temperature = law.reals("temperature", {}, {}, Range::between(-kLargest, kLargest));
-      p.law_viscosity = law.reals("viscosity", p.law_temperature.size(), {}, Range::between(0.0, kLargest));
-      if (p.law_temperature.size() < 2) law.fail("temperature", "give at least two points of mu(T)");
-      for (std::size_t q = 1; q < p.law_temperature.size(); ++q)
-        if (!(p.law_temperature[q] > p.law_temperature[q - 1]))
-          law.fail("temperature", "the temperatures must increase strictly (" + num(p.law_temperature[q - 1]) + " then " +
-                                      num(p.law_temperature[q]) + ")");
-      for (double mu : p.law_viscosity)
-        if (!(mu > 0)) law.fail("viscosity", "the viscosities must be positive (a fluid particle of zero viscosity has no "
-                                             "viscous time step): " + num(mu) + " Pa s");
+      read_piecewise_law(law, "viscosity", "mu(T)", "Pa s",
+                         "a fluid particle of zero viscosity has no viscous time step", p.law_temperature, p.law_viscosity);
       // The largest value stands for the phase where one number is needed (the run-time estimate).
       p.viscosity = *std::max_element(p.law_viscosity.begin(), p.law_viscosity.end());
     }
     p.gamma = ph.real("gamma", 7.0, Range::at_least(1.0));
+    if (heat && !nondim && ph.has("conductivity_law")) {
+      // k(T) piecewise linear through given points (physics/heat/conductivity_law_piecewise_linear.hpp).
+      if (ph.has("conductivity")) ph.fail("conductivity_law", "give either 'conductivity_law' or 'conductivity', not both");
+      Table law = ph.table("conductivity_law");
+      read_piecewise_law(law, "conductivity", "k(T)", "W/(m K)", "a particle of zero conductivity exchanges no heat",
+                         p.k_law_temperature, p.k_law_conductivity);
+      p.conductivity = *std::max_element(p.k_law_conductivity.begin(), p.k_law_conductivity.end());
+    }
     if (heat && !nondim) {
-      p.conductivity = ph.real("conductivity", {}, Range::non_negative());
+      if (!p.conductivity_follows_temperature()) p.conductivity = ph.real("conductivity", {}, Range::non_negative());
       p.heat_capacity = ph.real("heat_capacity", {}, Range::positive());
       p.expansion = ph.real("thermal_expansion", 0.0);
     } else if (nondim) {
-      for (const char* k : {"conductivity", "heat_capacity", "thermal_expansion", "viscosity", "kinematic_viscosity"})
+      for (const char* k : {"conductivity", "heat_capacity", "thermal_expansion", "viscosity", "kinematic_viscosity", "conductivity_law"})
         if (ph.has(k))
           ph.fail(k, "is set by heat.nondimensional (Ra, Pr: paper eqs. 37-40, with a = 1, nu = Pr, beta = 1); remove it");
     } else {
@@ -964,6 +982,11 @@ SimulationConfig read_case(CaseDocument& doc) {
       out->fail("fields", "'gauge_potential' is computed only by scheme.name = \"isph_gps\": remove it from the list");
     bool variable_mu = false;
     for (const auto& p : c.phases) variable_mu = variable_mu || p.viscosity_follows_temperature();
+    bool variable_k = false;
+    for (const auto& p : c.phases) variable_k = variable_k || p.conductivity_follows_temperature();
+    if (listed("conductivity") && !variable_k)
+      out->fail("fields", "'conductivity' is a field only where a phase's conductivity follows the temperature "
+                          "(phase.conductivity_law): remove it from the list");
     if (listed("viscosity") && !variable_mu)
       out->fail("fields", "'viscosity' is a field only where a phase's viscosity follows the temperature (phase.viscosity_law): "
                           "remove it from the list");

@@ -61,7 +61,7 @@
 #include "sphase/physics/sharpness/no_penetration_das_das2009.hpp"
 #include "sphase/physics/surface_tension/capillary_stress_hu_adams2006.hpp"
 #include "sphase/physics/surface_tension/csf_morris2000.hpp"
-#include "sphase/physics/viscosity/viscosity_law_piecewise_linear.hpp"
+#include "sphase/physics/material/property_law_piecewise_linear.hpp"
 #include "sphase/physics/viscosity/viscous_hu_adams2006.hpp"
 
 namespace sphase {
@@ -70,7 +70,8 @@ namespace sphase {
 /// step) and the first particle that failed the stability checks (size() if none).
 struct StepScan {
   Real vmax2 = 0, amax2 = 0;
-  Real nu_max = 0;  // largest μ_i/ρ0 over the particles whose viscosity follows the temperature (else 0)
+  Real nu_max = 0;     // largest μ_i/ρ0 over the particles whose viscosity follows the temperature (else 0)
+  Real alpha_max = 0;  // largest k_i/(ρ0 c) where a conductivity follows the temperature (else 0)
   std::size_t first_bad = std::numeric_limits<std::size_t>::max();
 };
 
@@ -92,6 +93,7 @@ class MultiphasePasses {
   using JumpGradient = ViscosityJumpStress::GradientTerm<D>;
   using Sharpness = InterfaceSharpnessGrenier2009::Term<D>;
   using Conduction = ConductionClearyMonaghan1999::Term<D>;
+  using ConductionParticle = ConductionClearyMonaghan1999::ParticleTerm<D>;  // each particle's own k (a law k(T))
   using ConductionCorrected = ConductionClearyMonaghan1999Corrected::Term<D>;
   using TemperatureGradient = ConductionClearyMonaghan1999Corrected::GradientTerm<D>;
   using NoPenetration = NoPenetrationDasDas2009::Term<D>;
@@ -171,7 +173,9 @@ class MultiphasePasses {
     pass(cfg.heat.enabled ? WallExtrapolationThermal::reads::mask : WallExtrapolation::reads::mask, 0, 0,
          FieldList<wall_field::p, wall_field::v_ghost>::mask);
     for_each_force_pass(plan, [&]<Pairs, Pairs, class First, class... Rest>() {
-      const FieldMask writes = std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected> ? FieldList<dHdt>::mask
+      const FieldMask writes = std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected> ||
+                                       std::is_same_v<First, ConductionParticle>
+                                   ? FieldList<dHdt>::mask
                                : std::is_same_v<First, Shifting> || std::is_same_v<First, ShiftingInterfaces> ? FieldList<shift, shift_dv>::mask
                                                                                                                : FieldList<a>::mask;
       pass((First::reads::mask | ... | Rest::reads::mask),
@@ -206,6 +210,15 @@ class MultiphasePasses {
       }
       for (std::size_t q = 0; q < cfg.phases.size(); ++q)
         viscosity_law_.push_back({law_points_[2 * q].data(), law_points_[2 * q + 1].data(), law_points_[2 * q].size()});
+    }
+    if (plan_.particle_conductivity) {
+      for (const auto& ph : cfg.phases) {
+        k_law_points_.push_back(ph.conductivity_follows_temperature() ? ph.k_law_temperature : std::vector<Real>{0});
+        k_law_points_.push_back(ph.conductivity_follows_temperature() ? ph.k_law_conductivity : std::vector<Real>{ph.conductivity});
+        inv_rho_c_.push_back(1 / (ph.density * ph.heat_capacity));
+      }
+      for (std::size_t q = 0; q < cfg.phases.size(); ++q)
+        conductivity_law_.push_back({k_law_points_[2 * q].data(), k_law_points_[2 * q + 1].data(), k_law_points_[2 * q].size()});
     }
     if (cfg.has_surface_tension()) {
       // Each pair with σ > 0; the capillary time step from the pair of the largest σ/ρ_min.
@@ -254,6 +267,8 @@ class MultiphasePasses {
     if (!s.cfg.heat.enabled) return;
     if (plan_.particle_viscosity)
       for (std::size_t i = 0; i < s.fluid.size(); ++i) s.fluid.mu[i] = viscosity_law_[static_cast<std::size_t>(s.fluid.phase[i])].at(s.fluid.T[i]);
+    if (plan_.particle_conductivity)
+      for (std::size_t i = 0; i < s.fluid.size(); ++i) s.fluid.k[i] = conductivity_law_[static_cast<std::size_t>(s.fluid.phase[i])].at(s.fluid.T[i]);
     WallSet<D>& w = s.walls;
     for (std::size_t k = 0; k < w.size(); ++k) {
       const int side = w.thermal_side[k];
@@ -282,6 +297,7 @@ class MultiphasePasses {
     bool kept = true;   // fluid pairs kept by the density pass (summation), else the lists (continuity)
     bool full_stress = false;  // the viscosity-jump gradients before the forces
     bool particle_viscosity = false;  // a phase's viscosity follows the temperature: μ per particle
+    bool particle_conductivity = false;  // a phase's conductivity follows the temperature: k per particle
     PressureForm pressure = PressureForm::HuAdams;
     SharpnessForm sharpness = SharpnessForm::None;
     TensionForm tension = TensionForm::None;
@@ -300,6 +316,8 @@ class MultiphasePasses {
     p.kept = cfg.density == DensityMethod::Summation;
     const bool interfaces = cfg.phases.size() > 1;
     if (cfg.heat.enabled) p.heat = corrected_conduction(cfg) ? HeatForm::Corrected : HeatForm::Conduction;
+    for (const auto& ph : cfg.phases) p.particle_conductivity = p.particle_conductivity || (cfg.heat.enabled && ph.conductivity_follows_temperature());
+    SPHASE_REQUIRE(!(p.particle_conductivity && p.heat == HeatForm::Corrected), "internal: the corrected conduction with a conductivity law");
     if (cfg.heat.enabled && cfg.heat.conduction_only) {
       p.flow = false;
       return p;
@@ -361,9 +379,13 @@ class MultiphasePasses {
       if (p.tension == TensionForm::Csf) f.template operator()<N, N, SurfaceTension>();  // per particle: self only
       if (p.tension == TensionForm::Stress) f.template operator()<K, N, CapillaryStress>();
     }
-    if (p.heat == HeatForm::Conduction) {
+    if (p.heat == HeatForm::Conduction && !p.particle_conductivity) {
       if (p.kept) f.template operator()<K, K, Conduction>();
       else f.template operator()<L, K, Conduction>();
+    }
+    if (p.heat == HeatForm::Conduction && p.particle_conductivity) {
+      if (p.kept) f.template operator()<K, K, ConductionParticle>();
+      else f.template operator()<L, K, ConductionParticle>();
     }
     if (p.heat == HeatForm::Corrected) f.template operator()<K, K, ConductionCorrected>();
     if (p.shift == ShiftForm::Plain) f.template operator()<K, K, Shifting>();
@@ -387,7 +409,13 @@ class MultiphasePasses {
   Real time_step_for(System& s, const StepScan& scan, Real c) const {
     const Real h = s.kernel.h;
     Real dt = std::numeric_limits<Real>::infinity();
-    if (s.cfg.heat.enabled && diffusion_time_ < std::numeric_limits<Real>::infinity()) {
+    if (s.cfg.heat.enabled && plan_.particle_conductivity) {
+      // The particles' own diffusivities k_i/(ρ0 c) where a conductivity follows the temperature.
+      if (scan.alpha_max > 0) {
+        dt = s.cfg.thermal_factor * h * h / scan.alpha_max;
+        s.limit = StepLimit::Thermal;
+      }
+    } else if (s.cfg.heat.enabled && diffusion_time_ < std::numeric_limits<Real>::infinity()) {
       // Explicit diffusion: dt <= factor h² / a with a = k/(ρ c) the largest diffusivity.
       dt = s.cfg.thermal_factor * h * h * diffusion_time_;
       s.limit = StepLimit::Thermal;
@@ -636,7 +664,8 @@ class MultiphasePasses {
         f.a[i] = sum.template get<sum::force>() / f.mass[i] + buoyancy * in.body - in.damping * f.v[i];
         if (full_stress) f.a[i] += f.viscous_jump[i] / f.rho[i];
       });
-    } else if constexpr (std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected>) {
+    } else if constexpr (std::is_same_v<First, Conduction> || std::is_same_v<First, ConductionCorrected> ||
+                         std::is_same_v<First, ConductionParticle>) {
       pass.run(ctx, terms, [&](std::size_t i, const auto& sum) { f.dHdt[i] = sum.template get<sum::heat>() / f.mass[i]; });
     } else if constexpr (std::is_same_v<First, Shifting> || std::is_same_v<First, ShiftingInterfaces>) {
       pass.run(ctx, terms, [&](std::size_t i, const auto& sum) {
@@ -660,17 +689,21 @@ class MultiphasePasses {
     Real* H = nullptr; Real* T = nullptr; const Real* dHdt = nullptr; const std::int32_t* phase = nullptr;
     const EnthalpyLawSensible* enthalpy_law = nullptr;  // per phase
     Real* mu = nullptr;  // with a viscosity law: μ = μ_phase(T) follows the temperature
-    const ViscosityLawPiecewiseLinear* law = nullptr;
+    const PropertyLawPiecewiseLinear* law = nullptr;
+    Real* k = nullptr;   // with a conductivity law: k = k_phase(T)
+    const PropertyLawPiecewiseLinear* k_law = nullptr;
     SPHASE_INLINE void kick(std::size_t i) const {
       H[i] += amount * dHdt[i];
       T[i] = enthalpy_law[phase[i]].temperature(H[i]);
       if (mu) mu[i] = law[phase[i]].at(T[i]);
+      if (k) k[i] = k_law[phase[i]].at(T[i]);
     }
   };
   HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
     return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), enthalpy_law_.data(),
-            plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data()};
+            plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data(),
+            plan_.particle_conductivity ? f.k.data() : nullptr, conductivity_law_.data()};
   }
 
   // Wall temperatures and conductivities at time t, before the passes. Every wall particle is a
@@ -699,6 +732,7 @@ class MultiphasePasses {
     const auto& cfg = s.cfg;
     const Real support = s.support;
     const std::size_t nw = w.size();
+    const Real* k_particle = plan_.particle_conductivity ? f.k.data() : nullptr;  // a conductivity law k(T)
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
       if (w.thermal_side[k] < 0) continue;
@@ -714,6 +748,7 @@ class MultiphasePasses {
       at[D] = t;
       Real num = 0, den = 0, off = 0, nearest2 = std::numeric_limits<Real>::infinity(), t_near = w.T[k];
       std::int32_t phase_near = -1;
+      std::uint32_t b_near = 0;
       const int axis = static_cast<int>(side / 2);
       const bool fixed = fixed_temperature_[side];  // only these need the Shepard sums
       if (s.lists_built)
@@ -728,9 +763,10 @@ class MultiphasePasses {
             nearest2 = r2;
             t_near = f.T[b];
             phase_near = f.phase[b];
+            b_near = b;
           }
         });
-      if (phase_near >= 0) w.conductivity[k] = k_[static_cast<std::size_t>(phase_near)];
+      if (phase_near >= 0) w.conductivity[k] = k_particle ? k_particle[b_near] : k_[static_cast<std::size_t>(phase_near)];
       else if (w.conductivity[k] <= 0) w.conductivity[k] = k_.front();
       if (!fixed) {
         w.T[k] = t_near;
@@ -818,6 +854,8 @@ class MultiphasePasses {
       return CapillaryStress{tension_pairs_.front().sigma};  // one pair (io/case_config.cpp)
     } else if constexpr (std::is_same_v<T, Shifting> || std::is_same_v<T, ShiftingInterfaces>) {
       return T{};
+    } else if constexpr (std::is_same_v<T, ConductionParticle>) {
+      return ConductionParticle{eta2_, volume_scale2_};
     } else if constexpr (std::is_same_v<T, ConductionCorrected>) {
       return ConductionCorrected{make_term<Conduction>(cfg)};
     } else {
@@ -832,6 +870,8 @@ class MultiphasePasses {
     const TaitEos* eos; Real max_dev, vlimit2;
     const Real* T;   // nullptr without heat transfer
     const Real* mu;  // nullptr unless a viscosity follows the temperature
+    const Real* k;   // nullptr unless a conductivity follows the temperature
+    const Real* inv_rho_c;  // per phase 1/(ρ0 c), with k
   };
   ScanLimits scan_limits(const System& s, Real speed_limit) const {
     const FluidSet<D>& f = s.fluid;
@@ -839,7 +879,8 @@ class MultiphasePasses {
     const Real max_dev = s.cfg.heat.conduction_only ? std::numeric_limits<Real>::infinity() : s.cfg.max_density_deviation;
     return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), max_dev,
             speed_limit * speed_limit, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr,
-            plan_.particle_viscosity ? f.mu.data() : nullptr};
+            plan_.particle_viscosity ? f.mu.data() : nullptr, plan_.particle_conductivity ? f.k.data() : nullptr,
+            inv_rho_c_.data()};
   }
   SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {
     const Real v2 = norm2(l.v[i]);
@@ -850,6 +891,7 @@ class MultiphasePasses {
     ok = ok && dev <= l.max_dev && v2 <= l.vlimit2;
     if (l.T) ok = ok && std::isfinite(l.T[i]);
     if (l.mu) scan.nu_max = std::max(scan.nu_max, l.mu[i] / l.eos[l.phase[i]].rho0);
+    if (l.k) scan.alpha_max = std::max(scan.alpha_max, l.k[i] * l.inv_rho_c[l.phase[i]]);
     if (!ok) scan.first_bad = std::min(scan.first_bad, i);
   }
   // Second half kick (kick = ½Δt, or 0 for a plain scan) fused with the scans that follow a
@@ -882,6 +924,7 @@ class MultiphasePasses {
       all.vmax2 = std::max(all.vmax2, mine.vmax2);
       all.amax2 = std::max(all.amax2, mine.amax2);
       all.nu_max = std::max(all.nu_max, mine.nu_max);
+      all.alpha_max = std::max(all.alpha_max, mine.alpha_max);
       all.first_bad = std::min(all.first_bad, mine.first_bad);
     }
   }
@@ -901,7 +944,10 @@ class MultiphasePasses {
   std::vector<TaitEos> eos_;
   std::vector<Real> mu_;
   std::vector<std::vector<Real>> law_points_;  // per phase: temperatures, viscosities of its μ(T)
-  std::vector<ViscosityLawPiecewiseLinear> viscosity_law_;  // per phase, with a viscosity law
+  std::vector<PropertyLawPiecewiseLinear> viscosity_law_;  // per phase, with a viscosity law
+  std::vector<std::vector<Real>> k_law_points_;  // per phase: temperatures, conductivities of its k(T)
+  std::vector<PropertyLawPiecewiseLinear> conductivity_law_;  // per phase, with a conductivity law
+  std::vector<Real> inv_rho_c_;  // per phase 1/(ρ0 c), with a conductivity law
   std::vector<Real> mu_pair_;  // harmonic-mean viscosity per phase pair [a * n_phases + b]
   Real c_max_ = 0, nu_max_ = 0, eta2_ = 0, w_self_ = 0;
   struct TensionPair { std::int32_t a, b; Real sigma; };  // colour 1 in phase a, 0 in b; σ [N/m]

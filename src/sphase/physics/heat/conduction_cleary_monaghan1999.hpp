@@ -100,6 +100,36 @@ struct ConductionClearyMonaghan1999 {
                                             2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2)));
     }
   };
+
+  /// The same term with each particle's own conductivity (fluid_field::k: a conductivity that
+  /// follows the temperature): the pair takes the harmonic mean of the two particles' k, a wall
+  /// pair that of the particle's k and the wall's.
+  template <int D>
+  struct ParticleTerm {
+    using reads = FieldList<fluid_field::T, fluid_field::vol, fluid_field::k>;
+    using wall_reads = FieldList<wall_field::T, wall_field::q, wall_field::conductivity, wall_field::n_in, wall_field::vol>;
+    using sums = SumList<sum::heat>;
+    Real eta2;               // (0.01 h)² [m²]
+    Real volume_scale2 = 1;  // s0² [-]
+
+    struct Particle { Real T, vol, k; };
+    SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
+      return {f.template get<fluid_field::T>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::k>(i)};
+    }
+    SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
+      const Real q = volume_scale2 * pair_heat(pair_conductivity(a.k, b.k), a.vol, b.vol, a.T - b.T, g.r2 * g.f, g.r2, eta2);
+      return {Sums<D, sums>(q), Sums<D, sums>(-q)};
+    }
+    SPHASE_INLINE Sums<D, sums> wall_pair(const Particle& a, const WallView<D, wall_reads>& w, std::size_t kw,
+                                          const PairGeometry<D>& g) const {
+      const Real t_aw = a.T - w.template get<wall_field::T>(kw);
+      const Real flux = w.template get<wall_field::q>(kw) * dot(w.template get<wall_field::n_in>(kw), g.r);
+      const Real vw = w.template get<wall_field::vol>(kw);
+      const Real k_aw = pair_conductivity(a.k, w.template get<wall_field::conductivity>(kw));
+      return Sums<D, sums>(volume_scale2 * (pair_heat(k_aw, a.vol, vw, t_aw, g.r2 * g.f, g.r2, eta2) -
+                                            2 * a.vol * vw * flux * g.r2 * g.f / (g.r2 + eta2)));
+    }
+  };
 };
 
 }  // namespace sphase
