@@ -29,6 +29,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.viscous_jump[i] = Vec<2>{{14 + k, 0}};
     f.mu[i] = 16 + k;
     f.k[i] = 18 + k;
+    f.liquid_fraction[i] = 19 + k;
     f.colour[i] = 6 + k;
     f.normal[i] = Vec<2>{{7 + k, 0}};
     f.unit_normal[i] = Vec<2>{{0, 8 + k}};
@@ -60,6 +61,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.viscous_jump[k][0], 14 + o);
     EXPECT_EQ(f.mu[k], 16 + o);
     EXPECT_EQ(f.k[k], 18 + o);
+    EXPECT_EQ(f.liquid_fraction[k], 19 + o);
     EXPECT_EQ(f.colour[k], 6 + o);
     EXPECT_EQ(f.normal[k][0], 7 + o);
     EXPECT_EQ(f.unit_normal[k][1], 8 + o);
@@ -71,7 +73,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
   }
   int fields = 0;
   f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
-  EXPECT_EQ(fields, 26);  // the test covers every declared field
+  EXPECT_EQ(fields, 27);  // the test covers every declared field
 }
 
 TEST(Gravity, RampsFromZeroToFullValue) {

@@ -54,6 +54,13 @@ struct PhaseConfig {
   // A conductivity that follows the temperature, k(T), the same way; empty: k = conductivity.
   std::vector<Real> k_law_temperature{}, k_law_conductivity{};  // [K], [W/(m K)]
   bool conductivity_follows_temperature() const { return !k_law_conductivity.empty(); }
+  // Melting and solidification (physics/heat/enthalpy_law_cleary2006.hpp): latent heat L > 0 between
+  // the solidus and liquidus (equal: isothermal); the solid's conductivity (the liquid's is
+  // `conductivity`), k = k_s + f_l (k_l − k_s) by the liquid fraction.
+  Real latent_heat = 0;  // [J/kg]; 0: no phase change
+  Real solidus = 0, liquidus = 0;  // [K]
+  Real conductivity_solid = 0;     // [W/(m K)]
+  bool changes_phase() const { return latent_heat > 0; }
 };
 
 /// Thermal condition of one wall side (beside its flow condition).

@@ -23,7 +23,7 @@
 #include "sphase/engine/solver_state.hpp"
 #include "sphase/kernels/kernels.hpp"
 #include "sphase/physics/buoyancy/boussinesq.hpp"
-#include "sphase/physics/heat/enthalpy_law_sensible.hpp"
+#include "sphase/physics/heat/enthalpy_law_cleary2006.hpp"
 
 namespace sphase {
 
@@ -271,7 +271,10 @@ class Solver {
       SPHASE_REQUIRE(lattice.temperature.size() == lattice.x.size(), "internal: no initial temperatures");
       for (std::size_t i = 0; i < lattice.x.size(); ++i) {
         f.T[i] = lattice.temperature[i];
-        f.H[i] = EnthalpyLawSensible::of(cfg.phases[f.phase[i]].heat_capacity).enthalpy(f.T[i]);
+        const PhaseConfig& ph = cfg.phases[f.phase[i]];
+        f.H[i] = (ph.changes_phase() ? EnthalpyLawCleary2006::melting(ph.heat_capacity, ph.latent_heat, ph.solidus, ph.liquidus)
+                                     : EnthalpyLawCleary2006::sensible(ph.heat_capacity))
+                     .enthalpy(f.T[i]);
         f.dHdt[i] = 0;
       }
     }

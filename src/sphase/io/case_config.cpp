@@ -748,7 +748,8 @@ SimulationConfig read_case(CaseDocument& doc) {
   // Heat transfer is on when the case has a [heat] table (read below, after the phases).
   std::optional<Table> heat = root.optional_table("heat");
   std::optional<Table> nondim = heat ? heat->optional_table("nondimensional") : std::nullopt;
-  const char* thermal_keys[] = {"conductivity", "heat_capacity", "thermal_expansion", "conductivity_law"};
+  const char* thermal_keys[] = {"conductivity", "heat_capacity", "thermal_expansion", "conductivity_law", "latent_heat",
+                                "melting_temperature", "solidus", "liquidus", "conductivity_solid"};
 
   // Phases, in file order.
   std::map<std::string, int> phase_index;
@@ -801,8 +802,35 @@ SimulationConfig read_case(CaseDocument& doc) {
       if (!p.conductivity_follows_temperature()) p.conductivity = ph.real("conductivity", {}, Range::non_negative());
       p.heat_capacity = ph.real("heat_capacity", {}, Range::positive());
       p.expansion = ph.real("thermal_expansion", 0.0);
+      if (ph.has("latent_heat")) {
+        // Melting and solidification by the enthalpy method (paper eqs. 47-50).
+        p.latent_heat = ph.real("latent_heat", {}, Range::between(0.0, kLargest));
+        if (!(p.latent_heat > 0)) ph.fail("latent_heat", "must be positive (remove the key for a material that does not change phase)");
+        if (p.conductivity_follows_temperature())
+          ph.fail("conductivity_law", "a material that changes phase takes 'conductivity' (liquid) and 'conductivity_solid', "
+                                      "its conductivity by state; a conductivity_law beside them has not been made");
+        if (ph.has("melting_temperature")) {
+          for (const char* k : {"solidus", "liquidus"})
+            if (ph.has(k)) ph.fail(k, "give either 'melting_temperature' (isothermal) or 'solidus' and 'liquidus', not both");
+          p.solidus = p.liquidus = ph.real("melting_temperature", {}, Range::between(-kLargest, kLargest));
+        } else {
+          if (!ph.has("solidus") && !ph.has("liquidus"))
+            ph.fail("latent_heat", "give the temperature of the phase change: 'melting_temperature' (isothermal) or "
+                                   "'solidus' and 'liquidus' (a mushy range)");
+          p.solidus = ph.real("solidus", {}, Range::between(-kLargest, kLargest));
+          p.liquidus = ph.real("liquidus", {}, Range::between(-kLargest, kLargest));
+          if (!(p.liquidus > p.solidus))
+            ph.fail("liquidus", num(p.liquidus) + " K is not above the solidus " + num(p.solidus) +
+                                    " K (an isothermal change: give 'melting_temperature')");
+        }
+        p.conductivity_solid = ph.real("conductivity_solid", p.conductivity, Range::between(0.0, kLargest));
+      } else {
+        for (const char* k : {"melting_temperature", "solidus", "liquidus", "conductivity_solid"})
+          if (ph.has(k)) ph.fail(k, "is used only with 'latent_heat' (a material that melts and solidifies)");
+      }
     } else if (nondim) {
-      for (const char* k : {"conductivity", "heat_capacity", "thermal_expansion", "viscosity", "kinematic_viscosity", "conductivity_law"})
+      for (const char* k : {"conductivity", "heat_capacity", "thermal_expansion", "viscosity", "kinematic_viscosity", "conductivity_law",
+                            "latent_heat", "melting_temperature", "solidus", "liquidus", "conductivity_solid"})
         if (ph.has(k))
           ph.fail(k, "is set by heat.nondimensional (Ra, Pr: paper eqs. 37-40, with a = 1, nu = Pr, beta = 1); remove it");
     } else {
@@ -874,6 +902,10 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
+  for (std::size_t k = 0; k < c.phases.size(); ++k)
+    if (c.phases[k].changes_phase() && !c.heat.conduction_only)
+      phase_tables[k].fail("latent_heat", "melting and solidification run with heat.conduction_only = true so far (the "
+                                          "solid's treatments in a flow, a viscous pseudo-fluid or frozen particles, are not built yet)");
   if (c.equilibrium_start) {
     // Tested with the weakly compressible scheme, isothermal or with heat but no buoyancy.
     if (c.projection_scheme())
@@ -982,11 +1014,16 @@ SimulationConfig read_case(CaseDocument& doc) {
       out->fail("fields", "'gauge_potential' is computed only by scheme.name = \"isph_gps\": remove it from the list");
     bool variable_mu = false;
     for (const auto& p : c.phases) variable_mu = variable_mu || p.viscosity_follows_temperature();
-    bool variable_k = false;
-    for (const auto& p : c.phases) variable_k = variable_k || p.conductivity_follows_temperature();
+    bool variable_k = false, melts = false;
+    for (const auto& p : c.phases) {
+      variable_k = variable_k || p.conductivity_follows_temperature() || p.changes_phase();
+      melts = melts || p.changes_phase();
+    }
+    if (listed("liquid_fraction") && !melts)
+      out->fail("fields", "'liquid_fraction' is a field only where a phase melts (phase.latent_heat): remove it from the list");
     if (listed("conductivity") && !variable_k)
-      out->fail("fields", "'conductivity' is a field only where a phase's conductivity follows the temperature "
-                          "(phase.conductivity_law): remove it from the list");
+      out->fail("fields", "'conductivity' is a field only where a phase's conductivity follows the temperature or its "
+                          "state (phase.conductivity_law, phase.latent_heat): remove it from the list");
     if (listed("viscosity") && !variable_mu)
       out->fail("fields", "'viscosity' is a field only where a phase's viscosity follows the temperature (phase.viscosity_law): "
                           "remove it from the list");

@@ -51,7 +51,7 @@
 #include "sphase/physics/eos/tait.hpp"
 #include "sphase/physics/heat/conduction_cleary_monaghan1999.hpp"
 #include "sphase/physics/heat/conduction_cleary_monaghan1999_corrected.hpp"
-#include "sphase/physics/heat/enthalpy_law_sensible.hpp"
+#include "sphase/physics/heat/enthalpy_law_cleary2006.hpp"
 #include "sphase/physics/pressure/pressure_density_weighted_adami2012.hpp"
 #include "sphase/physics/pressure/pressure_difference_monaghan1992.hpp"
 #include "sphase/physics/pressure/pressure_hu_adams2006.hpp"
@@ -129,6 +129,7 @@ class MultiphasePasses {
     m |= NumberDensity::reads::mask | WallExtrapolation::reads::mask | force_reads(cfg).fluid;
     if (cfg.density == DensityMethod::Continuity) m |= Continuity::reads::mask | FieldList<fluid_field::drho>::mask;
     if (cfg.heat.enabled) m |= FieldList<fluid_field::T, fluid_field::H, fluid_field::dHdt>::mask;
+    if (force_plan(cfg).phase_change) m |= FieldList<fluid_field::liquid_fraction>::mask;
     if (corrected_conduction(cfg)) m |= FieldList<fluid_field::grad_T>::mask;
     if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
     if (cfg.shifting == ShiftingKind::Fickian) m |= FieldList<fluid_field::shift, fluid_field::shift_dv>::mask;
@@ -216,6 +217,7 @@ class MultiphasePasses {
         k_law_points_.push_back(ph.conductivity_follows_temperature() ? ph.k_law_temperature : std::vector<Real>{0});
         k_law_points_.push_back(ph.conductivity_follows_temperature() ? ph.k_law_conductivity : std::vector<Real>{ph.conductivity});
         inv_rho_c_.push_back(1 / (ph.density * ph.heat_capacity));
+        k_solid_.push_back(ph.changes_phase() ? ph.conductivity_solid : ph.conductivity);
       }
       for (std::size_t q = 0; q < cfg.phases.size(); ++q)
         conductivity_law_.push_back({k_law_points_[2 * q].data(), k_law_points_[2 * q + 1].data(), k_law_points_[2 * q].size()});
@@ -236,7 +238,8 @@ class MultiphasePasses {
       const HeatConfig& heat = cfg.heat;
       for (const auto& ph : cfg.phases) {
         k_.push_back(ph.conductivity);
-        enthalpy_law_.push_back(EnthalpyLawSensible::of(ph.heat_capacity));
+        enthalpy_law_.push_back(ph.changes_phase() ? EnthalpyLawCleary2006::melting(ph.heat_capacity, ph.latent_heat, ph.solidus, ph.liquidus)
+                                                   : EnthalpyLawCleary2006::sensible(ph.heat_capacity));
         beta_boussinesq_.push_back(heat.buoyancy == HeatConfig::Buoyancy::Boussinesq ? ph.expansion : 0);
         beta_reference_.push_back(heat.buoyancy == HeatConfig::Buoyancy::ReferenceDensity ? ph.expansion : 0);
         // Non-Boussinesq without the weight: ρ0 g and its hydrostatic pressure are split off.
@@ -265,10 +268,12 @@ class MultiphasePasses {
   /// Sets the walls' thermal fields from the case (after the particles are built).
   void start(System& s) {
     if (!s.cfg.heat.enabled) return;
-    if (plan_.particle_viscosity)
-      for (std::size_t i = 0; i < s.fluid.size(); ++i) s.fluid.mu[i] = viscosity_law_[static_cast<std::size_t>(s.fluid.phase[i])].at(s.fluid.T[i]);
-    if (plan_.particle_conductivity)
-      for (std::size_t i = 0; i < s.fluid.size(); ++i) s.fluid.k[i] = conductivity_law_[static_cast<std::size_t>(s.fluid.phase[i])].at(s.fluid.T[i]);
+    // The particles' state from their enthalpy: T [, μ, f_l, k] (only where a property follows
+    // it: otherwise T stays as the case gave it).
+    if (plan_.phase_change || plan_.particle_viscosity || plan_.particle_conductivity) {
+      HeatKick state = heat_kick(s.fluid, 1);
+      for (std::size_t i = 0; i < s.fluid.size(); ++i) state.update(i);
+    }
     WallSet<D>& w = s.walls;
     for (std::size_t k = 0; k < w.size(); ++k) {
       const int side = w.thermal_side[k];
@@ -297,7 +302,8 @@ class MultiphasePasses {
     bool kept = true;   // fluid pairs kept by the density pass (summation), else the lists (continuity)
     bool full_stress = false;  // the viscosity-jump gradients before the forces
     bool particle_viscosity = false;  // a phase's viscosity follows the temperature: μ per particle
-    bool particle_conductivity = false;  // a phase's conductivity follows the temperature: k per particle
+    bool particle_conductivity = false;  // a phase's conductivity follows the temperature or its state: k per particle
+    bool phase_change = false;  // a phase melts and solidifies: the liquid fraction per particle
     PressureForm pressure = PressureForm::HuAdams;
     SharpnessForm sharpness = SharpnessForm::None;
     TensionForm tension = TensionForm::None;
@@ -316,7 +322,10 @@ class MultiphasePasses {
     p.kept = cfg.density == DensityMethod::Summation;
     const bool interfaces = cfg.phases.size() > 1;
     if (cfg.heat.enabled) p.heat = corrected_conduction(cfg) ? HeatForm::Corrected : HeatForm::Conduction;
-    for (const auto& ph : cfg.phases) p.particle_conductivity = p.particle_conductivity || (cfg.heat.enabled && ph.conductivity_follows_temperature());
+    for (const auto& ph : cfg.phases) {
+      p.phase_change = p.phase_change || (cfg.heat.enabled && ph.changes_phase());
+      p.particle_conductivity = p.particle_conductivity || (cfg.heat.enabled && (ph.conductivity_follows_temperature() || ph.changes_phase()));
+    }
     SPHASE_REQUIRE(!(p.particle_conductivity && p.heat == HeatForm::Corrected), "internal: the corrected conduction with a conductivity law");
     if (cfg.heat.enabled && cfg.heat.conduction_only) {
       p.flow = false;
@@ -687,23 +696,36 @@ class MultiphasePasses {
     bool on = false;
     Real amount = 0;  // ½ Δt [s]
     Real* H = nullptr; Real* T = nullptr; const Real* dHdt = nullptr; const std::int32_t* phase = nullptr;
-    const EnthalpyLawSensible* enthalpy_law = nullptr;  // per phase
+    const EnthalpyLawCleary2006* enthalpy_law = nullptr;  // per phase
     Real* mu = nullptr;  // with a viscosity law: μ = μ_phase(T) follows the temperature
     const PropertyLawPiecewiseLinear* law = nullptr;
-    Real* k = nullptr;   // with a conductivity law: k = k_phase(T)
+    Real* k = nullptr;   // with a conductivity law: k = k_phase(T); of a material that melts, by its state
     const PropertyLawPiecewiseLinear* k_law = nullptr;
+    Real* fl = nullptr;  // with phase change: the liquid fraction f_l(H)
+    const Real* k_solid = nullptr;
     SPHASE_INLINE void kick(std::size_t i) const {
       H[i] += amount * dHdt[i];
-      T[i] = enthalpy_law[phase[i]].temperature(H[i]);
+      update(i);
+    }
+    // T [, μ, f_l, k] from H.
+    SPHASE_INLINE void update(std::size_t i) const {
+      const EnthalpyLawCleary2006& e = enthalpy_law[phase[i]];
+      T[i] = e.temperature(H[i]);
       if (mu) mu[i] = law[phase[i]].at(T[i]);
-      if (k) k[i] = k_law[phase[i]].at(T[i]);
+      if (fl) fl[i] = e.liquid_fraction(H[i]);
+      if (k) {
+        // k = k_s + f_l (k_l − k_s) for a material that melts (k_l its law's single value).
+        const Real k_l = k_law[phase[i]].at(T[i]);
+        k[i] = e.L > 0 ? k_solid[phase[i]] + fl[i] * (k_l - k_solid[phase[i]]) : k_l;
+      }
     }
   };
   HeatKick heat_kick(FluidSet<D>& f, Real kick) const {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
     return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), enthalpy_law_.data(),
             plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data(),
-            plan_.particle_conductivity ? f.k.data() : nullptr, conductivity_law_.data()};
+            plan_.particle_conductivity ? f.k.data() : nullptr, conductivity_law_.data(),
+            plan_.phase_change ? f.liquid_fraction.data() : nullptr, k_solid_.data()};
   }
 
   // Wall temperatures and conductivities at time t, before the passes. Every wall particle is a
@@ -958,7 +980,8 @@ class MultiphasePasses {
   std::vector<Real> wall_phase_pressure_;  // [wall * n_phases + phase]
   // Heat transfer.
   std::vector<Real> k_, k_pair_;  // conductivity, harmonic mean per phase pair
-  std::vector<EnthalpyLawSensible> enthalpy_law_;  // per phase: T(H)
+  std::vector<EnthalpyLawCleary2006> enthalpy_law_;  // per phase: T(H) [, f_l(H)]
+  std::vector<Real> k_solid_;  // per phase: the solid's conductivity of a material that melts (else its k)
   std::vector<Real> beta_boussinesq_, beta_reference_;  // β per phase of the selected buoyancy form, else 0
   std::vector<Real> rho_balanced_;  // per phase: ρ0 where its weight is split off (non-Boussinesq, no weight), else 0
   Real weight_ = 1;
