@@ -28,7 +28,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.shift_dv[i] = Vec<2>{{0, 13 + k}};
     f.viscous_jump[i] = Vec<2>{{14 + k, 0}};
     f.mu[i] = 16 + k;
-    f.k[i] = 18 + k;
+    f.conductivity[i] = 18 + k;
     f.liquid_fraction[i] = 19 + k;
     f.colour[i] = 6 + k;
     f.normal[i] = Vec<2>{{7 + k, 0}};
@@ -60,7 +60,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.shift_dv[k][1], 13 + o);
     EXPECT_EQ(f.viscous_jump[k][0], 14 + o);
     EXPECT_EQ(f.mu[k], 16 + o);
-    EXPECT_EQ(f.k[k], 18 + o);
+    EXPECT_EQ(f.conductivity[k], 18 + o);
     EXPECT_EQ(f.liquid_fraction[k], 19 + o);
     EXPECT_EQ(f.colour[k], 6 + o);
     EXPECT_EQ(f.normal[k][0], 7 + o);

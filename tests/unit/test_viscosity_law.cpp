@@ -202,7 +202,7 @@ end = 2.0
     const double x = f.x[i][0], exact = std::sqrt(1 + 3 * x) - 1;
     err = std::max(err, std::abs(f.T[i] - exact));
     err_linear = std::max(err_linear, std::abs(x - exact));
-    EXPECT_NEAR(f.k[i], 1 + f.T[i], 1e-12);
+    EXPECT_NEAR(f.conductivity[i], 1 + f.T[i], 1e-12);
   }
   std::printf("slab with k(T): largest error %.3g %% of the wall difference (a constant k: %.3g %%)\n", 100 * err,
               100 * err_linear);

@@ -42,7 +42,7 @@ namespace sphase {
   X(viscous_jump, VecD, "N/m^3", "", "force density (grad u)^T . grad mu - (2/D) (div u) grad mu of the viscosity jump") \
   /* a viscosity that follows the temperature (physics/material/property_law_piecewise_linear.hpp): */ \
   X(mu, Real, "Pa s", "viscosity", "dynamic viscosity of the particle: its phase's viscosity_law at its temperature") \
-  X(k, Real, "W/(m K)", "conductivity", "thermal conductivity of the particle: its phase's conductivity_law at its temperature, or by its state") \
+  X(conductivity, Real, "W/(m K)", "conductivity", "thermal conductivity of the particle: its phase's conductivity_law at its temperature, or by its state") \
   X(liquid_fraction, Real, "-", "liquid_fraction", "liquid fraction f_l of a material that melts (paper eq. 50), from its enthalpy") \
   /* Interface fields (surface tension, paper eqs. 25-27): */                                    \
   X(colour, Real, "-", "colour", "smoothed colour c~ of the surface-tension phase pair (eq. 25)") \

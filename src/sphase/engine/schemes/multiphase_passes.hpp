@@ -724,7 +724,7 @@ class MultiphasePasses {
     if (!f.template is_enabled<fluid_field::H>() || kick == 0) return {};
     return {true, kick, f.H.data(), f.T.data(), f.dHdt.data(), f.phase.data(), enthalpy_law_.data(),
             plan_.particle_viscosity ? f.mu.data() : nullptr, viscosity_law_.data(),
-            plan_.particle_conductivity ? f.k.data() : nullptr, conductivity_law_.data(),
+            plan_.particle_conductivity ? f.conductivity.data() : nullptr, conductivity_law_.data(),
             plan_.phase_change ? f.liquid_fraction.data() : nullptr, k_solid_.data()};
   }
 
@@ -754,7 +754,7 @@ class MultiphasePasses {
     const auto& cfg = s.cfg;
     const Real support = s.support;
     const std::size_t nw = w.size();
-    const Real* k_particle = plan_.particle_conductivity ? f.k.data() : nullptr;  // a conductivity law k(T)
+    const Real* k_particle = plan_.particle_conductivity ? f.conductivity.data() : nullptr;  // a conductivity law k(T)
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nw; ++k) {
       if (w.thermal_side[k] < 0) continue;
@@ -901,7 +901,7 @@ class MultiphasePasses {
     const Real max_dev = s.cfg.heat.conduction_only ? std::numeric_limits<Real>::infinity() : s.cfg.max_density_deviation;
     return {f.x.data(), f.v.data(), f.a.data(), f.rho.data(), f.phase.data(), eos_.data(), max_dev,
             speed_limit * speed_limit, f.template is_enabled<fluid_field::T>() ? f.T.data() : nullptr,
-            plan_.particle_viscosity ? f.mu.data() : nullptr, plan_.particle_conductivity ? f.k.data() : nullptr,
+            plan_.particle_viscosity ? f.mu.data() : nullptr, plan_.particle_conductivity ? f.conductivity.data() : nullptr,
             inv_rho_c_.data()};
   }
   SPHASE_INLINE static void scan_particle(const ScanLimits& l, std::size_t i, StepScan& scan) {

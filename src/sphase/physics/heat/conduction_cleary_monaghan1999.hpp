@@ -101,12 +101,12 @@ struct ConductionClearyMonaghan1999 {
     }
   };
 
-  /// The same term with each particle's own conductivity (fluid_field::k: a conductivity that
+  /// The same term with each particle's own conductivity (fluid_field::conductivity: a conductivity that
   /// follows the temperature): the pair takes the harmonic mean of the two particles' k, a wall
   /// pair that of the particle's k and the wall's.
   template <int D>
   struct ParticleTerm {
-    using reads = FieldList<fluid_field::T, fluid_field::vol, fluid_field::k>;
+    using reads = FieldList<fluid_field::T, fluid_field::vol, fluid_field::conductivity>;
     using wall_reads = FieldList<wall_field::T, wall_field::q, wall_field::conductivity, wall_field::n_in, wall_field::vol>;
     using sums = SumList<sum::heat>;
     Real eta2;               // (0.01 h)² [m²]
@@ -114,7 +114,7 @@ struct ConductionClearyMonaghan1999 {
 
     struct Particle { Real T, vol, k; };
     SPHASE_INLINE Particle particle(const FluidView<D, reads>& f, std::size_t i) const {
-      return {f.template get<fluid_field::T>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::k>(i)};
+      return {f.template get<fluid_field::T>(i), f.template get<fluid_field::vol>(i), f.template get<fluid_field::conductivity>(i)};
     }
     SPHASE_INLINE PairSums<D, sums> pair(const Particle& a, const Particle& b, const PairGeometry<D>& g) const {
       const Real q = volume_scale2 * pair_heat(pair_conductivity(a.k, b.k), a.vol, b.vol, a.T - b.T, g.r2 * g.f, g.r2, eta2);
