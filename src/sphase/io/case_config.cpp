@@ -902,6 +902,20 @@ SimulationConfig read_case(CaseDocument& doc) {
   }
 
   read_heat(c, root, dom, heat, nondim, body_force, phase_tables);
+  // Tested with the weakly compressible scheme only (tests/unit/test_viscosity_law.cpp,
+  // test_surface_tension.cpp): refused with the projection schemes until a test runs them.
+  if (c.projection_scheme()) {
+    for (std::size_t k = 0; k < c.phases.size(); ++k)
+      for (const char* key : {"viscosity_law", "conductivity_law"})
+        if (phase_tables[k].has(key))
+          phase_tables[k].fail(key, "a property that follows the temperature has been validated with scheme.name = \"wcsph\" "
+                                    "only; the projection schemes are not tested with it");
+    std::size_t pairs = 0;
+    for (const auto& st : c.surface_tension) pairs += st.coefficient > 0;
+    if (pairs > 1)
+      root.fail("scheme", "surface tension of more than one phase pair has been validated with scheme.name = \"wcsph\" only; "
+                          "the projection schemes are not tested with it");
+  }
   for (std::size_t k = 0; k < c.phases.size(); ++k)
     if (c.phases[k].changes_phase() && !c.heat.conduction_only)
       phase_tables[k].fail("latent_heat", "melting and solidification run with heat.conduction_only = true so far (the "
