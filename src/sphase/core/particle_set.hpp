@@ -45,6 +45,10 @@ namespace sphase {
   X(conductivity, Real, "W/(m K)", "conductivity", "thermal conductivity of the particle: its phase's conductivity_law at its temperature, or by its state") \
   X(liquid_fraction, Real, "-", "liquid_fraction", "liquid fraction f_l of a material that melts (paper eq. 50), from its enthalpy") \
   X(frozen, std::int32_t, "-", "frozen", "1: a frozen particle held in place as a wall (solid_treatment = \"frozen\"), 0: fluid") \
+  /* boiling (engine/schemes/boiling.hpp, paper eqs. 51-53): */                                  \
+  X(evaporated_mass, Real, "kg", "evaporated_mass", "interphase mass accumulated by a liquid particle at the interface, int mdot dt, less the vapour it has created") \
+  X(interface_conductance, Real, "W/K", "interface_conductance", "k S / phi of a liquid particle at the interface (eq. 52), 0 elsewhere") \
+  X(vapour_normal, VecD, "-", "vapour_normal", "unit interface normal into the vapour of a liquid particle at the interface") \
   /* Interface fields (surface tension, paper eqs. 25-27): */                                    \
   X(colour, Real, "-", "colour", "smoothed colour c~ of the surface-tension phase pair (eq. 25)") \
   X(normal, VecD, "1/m", "interface_normal", "interface normal n = grad c~ (eq. 26); 0 where unreliable (Morris 2000)") \

@@ -121,6 +121,27 @@ struct SurfaceTensionConfig {
   Real coefficient = 0;          // σ [N/m]
 };
 
+/// Boiling and condensation between a liquid and its vapour (paper eqs. 51-53,
+/// physics/phase_change/evaporation_szewc_pozorski.hpp, engine/schemes/boiling.hpp): the liquid
+/// particles at the interface take the heat conducted to them as interphase mass
+/// (ṁ = q̇/L) and create vapour particles of mass m_G where it reaches m_G.
+struct BoilingConfig {
+  enum class Model { Pushing, MassConserving };
+  bool enabled = false;
+  int liquid = 0, vapour = 1;       // phase indices
+  Real saturation_temperature = 0;  // T_sat of the pair [K]
+  Real latent_heat = 0;             // enthalpy of vaporisation L [J/kg]
+  Model model = Model::Pushing;
+  // The interface heat: every liquid particle at the interface held at T_sat (the heat
+  // conducted to it evaporates; the limit G → ∞ of eq. 52), or eq. 52's conductance G = k S / φ.
+  enum class Transfer { Saturated, Conductance };
+  Transfer transfer = Transfer::Saturated;     // the paper's pushing (the liquid an infinite reservoir) or its mass-conserving successor
+  Real band_min = 0, band_max = 0.85;  // a liquid particle with band_min <= c~ < band_max is at the interface [-]
+  Real vapour_particle_mass = 0;    // m_G [kg] (per unit depth in 2-D); 0: the vapour's lattice mass ρ_v V
+  Real creation_distance = 0.5;     // a new vapour particle's distance from its liquid particle, along the normal [dx]
+  Real merge_fraction = 0.5;        // mass-conserving: a liquid particle below this share of its lattice mass merges into its neighbours [-]
+};
+
 /// Particle shifting: none, or Fickian (physics/shifting/particle_shifting_lind2012.hpp).
 enum class ShiftingKind { None, Fickian };
 
@@ -149,6 +170,7 @@ struct SimulationConfig {
   Real background_pressure = 0;  // [Pa]
   Real interface_sharpness = 0;  // ε of the interface-sharpness force (paper eq. 29); 0: off [-]
   HeatConfig heat;
+  BoilingConfig boiling;
   enum class SharpnessModel { Grenier2009, DasDas2009 };
   SharpnessModel sharpness_model = SharpnessModel::Grenier2009;  // eq. (29), or the force of eq. (30) (ε in N m)
   std::vector<SurfaceTensionConfig> surface_tension;  // per phase pair; empty: off

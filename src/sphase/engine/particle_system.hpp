@@ -43,6 +43,7 @@ struct ParticleSystem {
   // with it since t = 0, Σ_kicks Δt_kick Σ_i m_i dH_i/dt [J]: the fluid pairs of the conduction
   // term exchange heat in equal and opposite amounts, so this is the heat through the walls.
   Real heat_rate = 0, heat_in = 0;
+  BoilingTally boiling{};  // what boiling has done since t = 0 (engine/schemes/boiling.hpp)
 
   /// The particle changes of one step, applied together (apply_changes): copies of particles
   /// (each with a new id; `edit(f, k, i)` sets the fields of the k-th copy, at index i) and

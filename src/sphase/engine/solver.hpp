@@ -56,6 +56,8 @@ class Solver {
   /// The heat the energy equation took in since t = 0 [J] (the heat through the walls; NaN after
   /// a restart from a checkpoint that did not record it).
   Real heat_in() const { return s_.heat_in; }
+  /// What boiling has done since t = 0 (engine/schemes/boiling.hpp).
+  const BoilingTally& boiling_tally() const { return s_.boiling; }
   /// Fluid–fluid and fluid–wall pair interactions in the last step (all passes).
   std::uint64_t pair_count() const { return s_.pairs; }
   long list_builds() const { return s_.list_builds; }
@@ -108,7 +110,7 @@ class Solver {
   // bit (same thread count) and writing a state never perturbs the run.
   State state() const {
     SPHASE_REQUIRE(s_.pending.empty(), "internal: a checkpoint with particle changes queued for the next step");
-    return State{s_.fluid, s_.walls, s_.x_at_build, s_.time, s_.dt, s_.dt_initial, s_.steps, s_.list_builds, s_.limit, s_.heat_in};
+    return State{s_.fluid, s_.walls, s_.x_at_build, s_.time, s_.dt, s_.dt_initial, s_.steps, s_.list_builds, s_.limit, s_.heat_in, s_.boiling};
   }
 
   /// Replaces the particles and scalars by `st` (taken from a solver of the same case).
@@ -153,6 +155,7 @@ class Solver {
     s_.list_builds = st.list_builds;
     s_.limit = st.limit;
     s_.heat_in = st.heat_in;
+    s_.boiling = st.boiling;
     s_.heat_rate = 0;  // the rate of the restored dH/dt, summed as the passes sum it
     if (s_.cfg.heat.enabled)
       for (std::size_t i = 0; i < s_.fluid.size(); ++i) s_.heat_rate += s_.fluid.mass[i] * s_.fluid.dHdt[i];

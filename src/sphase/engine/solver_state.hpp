@@ -2,6 +2,7 @@
 // What decides how a run continues, as written to and read from checkpoints (io/checkpoint):
 // the particles in their current order, the positions at the last neighbour-list build (which
 // decide the lists and the next rebuild), and the scalars.
+#include <array>
 #include <vector>
 
 #include "sphase/core/particle_set.hpp"
@@ -27,6 +28,26 @@ inline const char* step_limit_name(StepLimit l) {
 inline constexpr StepLimit kAllStepLimits[] = {StepLimit::Acoustic, StepLimit::Viscous, StepLimit::BodyForce,
                                                StepLimit::Maximum, StepLimit::Thermal, StepLimit::Capillary, StepLimit::Advective};
 
+/// What boiling (engine/schemes/boiling.hpp) has done since t = 0, for the mass and energy
+/// balances of diagnostics.csv; checkpointed. Counts are whole numbers held as doubles.
+struct BoilingTally {
+  enum Index : int {
+    created,        // vapour particles created [-]
+    absorbed,       // vapour particles absorbed by condensation [-]
+    merged,         // liquid particles merged into their neighbours (mass-conserving model) [-]
+    mass_created,   // the vapour mass created [kg]
+    mass_absorbed,  // the vapour mass absorbed [kg]
+    latent,         // heat the interface took from the liquid, L ∫ ṁ dt (condensation counts negative) [J]
+    reservoir,      // pushing: the energy the liquid reservoir supplied with the vapour it created, less what it took back [J]
+    size
+  };
+  static constexpr const char* names[] = {"boiling_created", "boiling_absorbed", "boiling_merged", "boiling_mass_created",
+                                          "boiling_mass_absorbed", "boiling_latent", "boiling_reservoir"};
+  std::array<double, size> v{};
+  double& operator[](Index k) { return v[k]; }
+  double operator[](Index k) const { return v[k]; }
+};
+
 template <int D>
 struct SolverState {
   FluidSet<D> fluid;   // enabled columns only; fluid.next_id() is the id of the next new particle
@@ -36,6 +57,7 @@ struct SolverState {
   long steps = 0, list_builds = 0;
   StepLimit limit = StepLimit::Acoustic;
   Real heat_in = 0;  // the heat the energy equation took in since t = 0 [J] (ParticleSystem::heat_in)
+  BoilingTally boiling{};
 };
 
 }  // namespace sphase

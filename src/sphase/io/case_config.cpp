@@ -999,6 +999,57 @@ SimulationConfig read_case(CaseDocument& doc) {
     if (axes > 1) body_force->fail("initial_pressure", "initial_pressure = \"equilibrium\" needs gravity along one coordinate axis, or none");
   }
 
+  // Boiling and condensation (engine/schemes/boiling.hpp): one liquid-vapour pair.
+  if (auto bt = root.optional_table("boiling")) {
+    BoilingConfig& b = c.boiling;
+    b.enabled = true;
+    if (c.phases.size() < 2) bt->fail("liquid", "boiling needs a liquid and a vapour phase: the case defines only one phase");
+    b.liquid = phase_index.at(bt->choice("liquid", names, std::nullopt));
+    b.vapour = phase_index.at(bt->choice("vapour", names, std::nullopt));
+    if (b.liquid == b.vapour) bt->fail("vapour", "must name another phase than 'liquid'");
+    b.saturation_temperature = bt->real("saturation_temperature", {}, Range::between(-kLargest, kLargest));
+    b.latent_heat = bt->real("latent_heat", {}, Range::between(0.0, kLargest));
+    if (!(b.latent_heat > 0)) bt->fail("latent_heat", "the enthalpy of vaporisation must be positive");
+    b.model = bt->choice("model", {"pushing", "mass_conserving"}, std::string("pushing")) == "pushing" ? BoilingConfig::Model::Pushing
+                                                                                                      : BoilingConfig::Model::MassConserving;
+    b.transfer = bt->choice("mass_transfer", {"saturated_interface", "conductance"}, std::string("saturated_interface")) == "conductance"
+                     ? BoilingConfig::Transfer::Conductance
+                     : BoilingConfig::Transfer::Saturated;
+    const std::vector<double> band = bt->reals("interface_band", 2, std::vector<double>{0.0, 0.85});
+    if (!(band[0] >= 0 && band[0] < band[1] && band[1] <= 1))
+      bt->fail("interface_band", "give [c_min, c_max] with 0 <= c_min < c_max <= 1 (the smoothed colour of the liquid particles "
+                                 "at the interface; the first liquid row of a plane interface has 0.69 at h = 2 dx, 0.75 at 1.5 dx)");
+    b.band_min = band[0];
+    b.band_max = band[1];
+    b.creation_distance = bt->real("creation_distance", 0.5, {0.0, 4.0, true, false});
+    const double lattice_volume = std::pow(c.dx, c.dim);
+    const double m_vapour = c.phases[b.vapour].density * lattice_volume, m_liquid = c.phases[b.liquid].density * lattice_volume;
+    b.vapour_particle_mass = bt->real("vapour_particle_mass", 0.0, Range::non_negative());  // 0: the vapour's lattice mass
+    if (!(std::max(b.vapour_particle_mass, m_vapour) < 0.5 * m_liquid))
+      bt->fail("vapour_particle_mass", num(b.vapour_particle_mass) + " kg is not below half the liquid particle's mass " + num(m_liquid) +
+                                           " kg (rho_liquid dx^D): the vapour must be the lighter phase");
+    if (b.model == BoilingConfig::Model::MassConserving)
+      b.merge_fraction = bt->real("merge_fraction", 0.5, {0.0, 1.0, true, true});
+    else if (bt->has("merge_fraction"))
+      bt->fail("merge_fraction", "is used only with model = \"mass_conserving\" (with \"pushing\" the liquid keeps its mass)");
+    if (!c.heat.enabled || c.heat.conduction_only)
+      bt->fail("liquid", "boiling needs heat transfer in a flow: add a [heat] table (without conduction_only)");
+    if (c.projection_scheme())
+      bt->fail("liquid", "boiling has been validated with scheme.name = \"wcsph\" only; the projection schemes are not tested with it");
+    if (c.density != DensityMethod::Summation)
+      bt->fail("liquid", "boiling needs particles.density = \"summation\" (its interface pass runs over the density pass's pairs)");
+    if (c.shifting != ShiftingKind::None)
+      bt->fail("liquid", "boiling is not combined with particles.shifting yet: remove the shifting");
+    for (int q : {b.liquid, b.vapour})
+      if (c.phases[q].changes_phase() || c.phases[q].viscosity_follows_temperature() || c.phases[q].conductivity_follows_temperature())
+        phase_tables[q].fail(c.phases[q].changes_phase() ? "latent_heat" : c.phases[q].viscosity_follows_temperature() ? "viscosity_law" : "conductivity_law",
+                             "a phase that boils or condenses (boiling." + std::string(q == b.liquid ? "liquid" : "vapour") +
+                                 ") has constant properties: melting and temperature laws are not combined with boiling yet");
+    if (c.heat.buoyancy != HeatConfig::Buoyancy::None)
+      heat->fail("buoyancy", "thermal buoyancy beside boiling has not been validated yet: remove heat.buoyancy (the weight of the "
+                             "phases acts through their densities)");
+  }
+
   // The difference form of the pressure term (physics/pressure/pressure_difference_monaghan1992.hpp).
   // With several phases it is the density-weighted term's difference form
   // (physics/pressure/pressure_density_weighted_adami2012.hpp).
@@ -1104,6 +1155,9 @@ SimulationConfig read_case(CaseDocument& doc) {
     if (listed("frozen") && !freezes)
       out->fail("fields", "'frozen' is a field only where a phase's solid is held as frozen particles (phase.solid_treatment = "
                           "\"frozen\"): remove it from the list");
+    for (const char* k : {"evaporated_mass", "interface_conductance", "vapour_normal"})
+      if (listed(k) && !c.boiling.enabled)
+        out->fail("fields", std::string("'") + k + "' is a field only in a case that boils (a [boiling] table): remove it from the list");
     if (listed("liquid_fraction") && !melts)
       out->fail("fields", "'liquid_fraction' is a field only where a phase melts (phase.latent_heat): remove it from the list");
     if (listed("conductivity") && !variable_k)

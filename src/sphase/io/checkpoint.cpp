@@ -211,6 +211,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const std::filesys
       w.attribute(root, "threads", static_cast<long>(info.threads));
       w.attribute(root, "next_fluid_id", static_cast<long>(sc.next_fluid_id));
       w.attribute(root, "heat_in", sc.heat_in);
+      for (int k = 0; k < BoilingTally::size; ++k) w.attribute(root, BoilingTally::names[k], sc.boiling.v[static_cast<std::size_t>(k)]);
       w.string_dataset(root, "parameters", info.parameters);
       for (const char* group : {"fluid", "walls"}) {
         Handle g(H5Gcreate2(root, group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -316,6 +317,9 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file) : file_(fi
     }
     scalars_.heat_in = std::numeric_limits<double>::quiet_NaN();  // a checkpoint written before it was recorded
     if (H5Aexists(id_, "heat_in") > 0) number_attr("heat_in", H5T_NATIVE_DOUBLE, &scalars_.heat_in, H5T_FLOAT);
+    for (int k = 0; k < BoilingTally::size; ++k)
+      if (H5Aexists(id_, BoilingTally::names[k]) > 0)
+        number_attr(BoilingTally::names[k], H5T_NATIVE_DOUBLE, &scalars_.boiling.v[static_cast<std::size_t>(k)], H5T_FLOAT);
     if (H5Lexists(id_, "parameters", H5P_DEFAULT) <= 0) fail("dataset 'parameters' is missing");
     Handle d(H5Dopen2(id_, "parameters", H5P_DEFAULT), H5Dclose);
     if (!d.ok()) fail("cannot open dataset 'parameters'");

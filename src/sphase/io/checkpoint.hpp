@@ -3,7 +3,8 @@
 // version 1:
 //   /                attributes format = "sphase checkpoint", version, dimension, kernel, time,
 //                    dt, dt_initial, step, list_builds, step_limit, next_output_index, threads,
-//                    next_fluid_id, heat_in (threads, next_fluid_id and heat_in: optional on
+//                    next_fluid_id, heat_in, boiling_* (BoilingTally; threads, next_fluid_id,
+//                    heat_in and boiling_*: optional on
 //                    reading; without next_fluid_id the next id is one above the largest,
 //                    without heat_in the heat through the walls so far is unknown: NaN)
 //   /parameters      string: the case's resolved parameters (TOML)
@@ -63,6 +64,7 @@ struct Scalars {
   std::string step_limit;
   std::int64_t next_fluid_id = -1;  // -1: not recorded
   double heat_in = 0;  // the heat the energy equation took in since t = 0 [J] (NaN: not recorded)
+  BoilingTally boiling{};  // optional on reading (0 where absent)
 };
 
 void write_checkpoint_file(const std::filesystem::path& file, const std::filesystem::path& previous,
@@ -143,7 +145,7 @@ void write_checkpoint(const std::filesystem::path& file, CheckpointInfo info, co
   arrays.push_back({"fluid", "x_at_build", detail::Element::Float64, D, state.x_at_build.size(), state.x_at_build.data()});
   detail::add_arrays(arrays, "walls", state.walls);
   const detail::Scalars sc{state.time,        state.dt, state.dt_initial, state.steps, state.list_builds,
-                           step_limit_name(state.limit), state.fluid.next_id(), state.heat_in};
+                           step_limit_name(state.limit), state.fluid.next_id(), state.heat_in, state.boiling};
   detail::write_checkpoint_file(file, previous, info, sc, arrays);
 }
 
@@ -177,6 +179,7 @@ Checkpoint<D> read_checkpoint(const std::filesystem::path& file, std::string_vie
   c.state.steps = sc.steps;
   c.state.list_builds = sc.list_builds;
   c.state.heat_in = sc.heat_in;
+  c.state.boiling = sc.boiling;
   bool known = false;
   for (StepLimit l : kAllStepLimits)
     if (sc.step_limit == step_limit_name(l)) {

@@ -171,6 +171,12 @@ std::vector<std::string> diagnostics_columns(const SimulationConfig& cfg) {
       cols.push_back("latent_heat");
       cols.push_back("sensible_heat");
     }
+    if (cfg.boiling.enabled) {
+      for (const char* c : {"vapour_mass", "vapour_volume", "mass_transfer_rate", "vapour_particles_created", "vapour_particles_absorbed",
+                            "liquid_particles_merged", "vapour_mass_created", "vapour_mass_absorbed", "interface_latent_heat",
+                            "boiling_energy", "reservoir_energy"})
+        cols.push_back(c);
+    }
   }
   if (cfg.phases.size() > 1) {  // a case with interfaces: their measures (run/runner.hpp writes them)
     std::vector<std::string> names;

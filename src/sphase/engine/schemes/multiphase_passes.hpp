@@ -42,6 +42,7 @@
 #include "sphase/cases/expression.hpp"
 #include "sphase/engine/pair_loop.hpp"
 #include "sphase/engine/particle_system.hpp"
+#include "sphase/engine/schemes/boiling.hpp"
 #include "sphase/physics/body_force/gravity.hpp"
 #include "sphase/physics/boundary/frozen_solid_adami2012.hpp"
 #include "sphase/physics/boundary/wall_adami2012.hpp"
@@ -141,6 +142,7 @@ class MultiphasePasses {
     if (cfg.has_surface_tension()) m |= Colour::reads::mask | Normal::reads::mask | Curvature::reads::mask | InterfaceFields::mask;
     if (cfg.shifting == ShiftingKind::Fickian) m |= FieldList<fluid_field::shift, fluid_field::shift_dv>::mask;
     if (cfg.viscous_term == ViscousTerm::FullStress) m |= JumpGradient::reads::mask | FieldList<fluid_field::viscous_jump>::mask;
+    m |= Boiling<D, Kernel>::fluid_fields(cfg);
     return m;
   }
   /// Wall fields: all, less the thermal ones without heat transfer.
@@ -173,6 +175,7 @@ class MultiphasePasses {
     pass(continuity ? FieldMask{0} : NumberDensity::reads::mask | (tension ? Colour::reads::mask : 0), 0,
          continuity ? FieldList<vol, p>::mask : FieldList<rho, vol, p>::mask | (tension ? FieldList<colour>::mask : 0), 0);
     if (plan.frozen) pass(FrozenSolid::reads::mask, 0, FieldList<p, frozen>::mask, 0);
+    if (cfg.boiling.enabled) pass(Boiling<D, Kernel>::Term::reads::mask, 0, FieldList<interface_conductance, vapour_normal>::mask, 0);
     if (plan.heat == HeatForm::Corrected) pass(TemperatureGradient::reads::mask, 0, FieldList<grad_T>::mask, 0);
     if (tension) {
       pass(Normal::reads::mask, 0, FieldList<normal, unit_normal>::mask, 0);
@@ -193,7 +196,7 @@ class MultiphasePasses {
     return out;
   }
 
-  MultiphasePasses(const SimulationConfig& cfg, const Kernel& kernel) : eta2_(1e-4 * kernel.h * kernel.h) {
+  MultiphasePasses(const SimulationConfig& cfg, const Kernel& kernel) : eta2_(1e-4 * kernel.h * kernel.h), boiling_(cfg, kernel) {
     SPHASE_REQUIRE(!cfg.phases.empty(), "no phases defined");
     SPHASE_REQUIRE(cfg.phases.size() <= kMaxPhases, "at most " << kMaxPhases << " phases are supported");
     const PhaseConfig& ref = cfg.phases[cfg.reference_phase];
@@ -281,6 +284,7 @@ class MultiphasePasses {
 
   /// Sets the walls' thermal fields from the case (after the particles are built).
   void start(System& s) {
+    boiling_.start(s);
     if (!s.cfg.heat.enabled) return;
     if (plan_.frozen) std::fill(s.fluid.frozen.begin(), s.fluid.frozen.end(), 0);  // frozen by the first evaluation's rule
     // The particles' state from their enthalpy: T [, μ, f_l, k] (only where a property follows
@@ -548,6 +552,7 @@ class MultiphasePasses {
     #pragma omp parallel
     {
       density_stage(s, ctx, in);
+      if (boiling_.on()) boiling_.interface_stage(s, ctx);
       wall_stage(s, ctx, in);
       // Frozen particles move with their ghost velocity in the force passes only (at rest otherwise).
       if (frozen) swap_frozen_velocity(s.fluid);
@@ -561,6 +566,7 @@ class MultiphasePasses {
     s.pairs += heat ? fp.thermal_wall.pairs() : fp.wall.pairs();
     s.pairs += force_pairs_.load(std::memory_order_relaxed);
     s.pairs += frozen_pairs_.load(std::memory_order_relaxed);
+    s.pairs += boiling_.take_pairs();
     if (s.cfg.heat.enabled) {  // Σ m dH/dt in particle order (the same digits on any thread count)
       Real rate = 0;
       for (std::size_t i = 0; i < s.fluid.size(); ++i) rate += s.fluid.mass[i] * s.fluid.dHdt[i];
@@ -1037,6 +1043,9 @@ class MultiphasePasses {
   /// The wall pressure each phase sees, [wall * n_phases + phase] (the projection writes its own).
   std::vector<Real>& wall_phase_pressure() { return wall_phase_pressure_; }
   const ForcePlan& plan() const { return plan_; }
+  /// Boiling (engine/schemes/boiling.hpp): the start of a step's interface heat and particle changes.
+  void begin_step(System& s) { boiling_.begin_step(s); }
+  const Boiling<D, Kernel>& boiling() const { return boiling_; }
 
  private:
   std::vector<TaitEos> eos_;
@@ -1077,6 +1086,7 @@ class MultiphasePasses {
   FrontPasses front_;
   std::atomic<std::uint64_t> force_pairs_{0};  // pair interactions of the force passes of the last evaluation
   std::atomic<std::uint64_t> frozen_pairs_{0};  // and of the frozen particles' pass
+  Boiling<D, Kernel> boiling_;  // off unless the case boils
 };
 
 }  // namespace sphase

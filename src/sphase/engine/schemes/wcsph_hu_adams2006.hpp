@@ -62,6 +62,7 @@ class WcsphHuAdams2006 {
   /// a forward-Euler update, which is unconditionally unstable.
   StepScan step(System& s) {
     if (s.cfg.heat.conduction_only) return conduction_step(s);
+    passes_.begin_step(s);  // boiling: the interface heat and the step's particle changes (queued)
     const Real dt = s.dt;
     const std::size_t n = s.fluid.size();
     VecD* x = s.fluid.x.data();
