@@ -17,6 +17,12 @@
 
 namespace sphase::validation {
 
+/// The Stefan problem of evaporation (Welch & Wilson 2000): a wall at T_sat + ΔT under a vapour
+/// film, saturated liquid above; δ = 2 β √(α_v t) with β e^{β²} erf β = St_v/√π, St_v = c_v ΔT/L,
+/// the one-phase Stefan equation in the vapour.
+inline double stefan_lambda_one_phase(double st);
+inline double evaporation_beta(double c_v, double dT, double latent) { return stefan_lambda_one_phase(c_v * dT / latent); }
+
 inline double stefan_lambda_one_phase(double st) {
   double lo = 1e-9, hi = 5;
   for (int k = 0; k < 200; ++k) {

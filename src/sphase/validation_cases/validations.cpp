@@ -825,6 +825,94 @@ std::vector<Check> stefan(Context& ctx, const io::LoadedCase& lc) {
   return checks;
 }
 
+// The one-dimensional Stefan problem of evaporation (Welch & Wilson 2000; cases/
+// stefan_evaporation.toml): a film of vapour on a wall at T_sat + ΔT under saturated liquid,
+// δ = 2 β √(α_v t) (validation_cases/stefan_reference.hpp), through the initial film δ0:
+//   δ_ref(t) = √(δ0² + 4 β² α_v t).
+// The film thickness δ is the vapour's mass per unit width over ρ_v: the film of incompressible
+// vapour that Welch & Wilson's solution describes. (The weakly compressible vapour under the
+// liquid's weight is 2 % denser, and its volume rings by ±3 % as the liquid column oscillates
+// on it; the geometric thickness Σ V / width is printed beside it.) Targets: δ within 3 % at
+// each output time (the four); the vapour created plus the mass waiting in the
+// interface particles' accumulators equals L⁻¹ × the heat the interface took (1e-9); the
+// energy E of engine/schemes/boiling.hpp balances the heat through the wall plus what the
+// liquid reservoir supplied (pushing) to 1e-9 of the heat through the wall.
+template <int D, class K>
+std::vector<Check> stefan_evaporation(Context& ctx, const io::LoadedCase& lc) {
+  const SimulationConfig& cfg = lc.config;
+  const BoilingConfig& b = cfg.boiling;
+  SPHASE_REQUIRE(D == 2 && b.enabled && cfg.heat.walls[1][0].kind == ThermalWallConfig::Kind::Temperature &&
+                     cfg.boundary[0][0] == BoundaryKind::Periodic,
+                 "the evaporation validation needs a 2-D column periodic in x that boils, with y_min at a fixed temperature");
+  const PhaseConfig& v = cfg.phases[static_cast<std::size_t>(b.vapour)];
+  const double t_w = std::stod(cfg.heat.walls[1][0].temperature), dT = t_w - b.saturation_temperature;
+  const double beta = evaporation_beta(v.heat_capacity, dT, b.latent_heat);
+  const double width = cfg.domain_max[0] - cfg.domain_min[0];
+  const double alpha = v.conductivity / (v.density * v.heat_capacity);
+  std::printf("%s: beta = %.10f (Welch & Wilson: beta e^beta^2 erf beta = c_v dT / (L sqrt(pi)))\n", ctx.name.c_str(), beta);
+  struct Sample { double t, delta, delta_volume, rho, ref; };
+  std::vector<Sample> samples;
+  double delta0 = 0, e0 = 0;
+  CaseSolver<D, K> s(cfg, cases::fill_fluid<D>(cfg), cases::fill_walls<D>(cfg));
+  const RunResult r = run_solver(s, ctx, lc, [&](const CaseSolver<D, K>& sv) {
+    const auto sum = Boiling<D, K>::summarise(cfg, sv.fluid());
+    const double delta = sum.vapour_mass / (v.density * width), rho = sum.vapour_mass / sum.vapour_volume;
+    if (sv.time() <= 0) {
+      delta0 = delta;
+      e0 = sum.energy;
+    }
+    samples.push_back({sv.time(), delta, sum.vapour_volume / width, rho, std::sqrt(delta0 * delta0 + 4 * beta * beta * alpha * sv.time())});
+  });
+  // The temperature across the film at the end against the similarity profile.
+  const auto& f = s.fluid();
+  const Sample& last = samples.back();
+  const double t_sim = last.ref * last.ref / (4 * beta * beta * alpha);  // the similarity time of the final film
+  const int nb = static_cast<int>(std::lround((cfg.domain_max[1] - cfg.domain_min[1]) / cfg.dx));
+  std::vector<std::vector<double>> profile;
+  for (const auto& [y, temp] : binned<D>(f, 1, cfg.domain_min[1], cfg.dx, nb, [](std::size_t) { return true; },
+                                         [&](std::size_t i) { return f.T[i]; })) {
+    if (y > 1.5 * last.ref) break;
+    const double eta = y / (2 * std::sqrt(alpha * t_sim));
+    profile.push_back({y, temp, eta < beta ? t_w - dT * std::erf(eta) / std::erf(beta) : b.saturation_temperature});
+  }
+  write_csv(ctx.output / "profile.csv", "coord,measured,reference", profile);
+  std::vector<std::vector<double>> rows;
+  for (const auto& sm : samples) rows.push_back({sm.t, sm.delta, sm.ref});
+  write_csv(ctx.output / "front.csv", "t,measured,reference", rows);
+  write_meta(ctx.output, "phase_change",
+             {{"title", cfg.name + ": " + (b.model == BoilingConfig::Model::Pushing ? "pushing" : "mass conserving") + ", dx = " +
+                            num(cfg.dx) + " m; t = " + num(s.time()) + " s on the right"},
+              {"front_label", "film thickness delta [m]"}, {"front_reference", "Welch & Wilson, beta = " + num(beta)},
+              {"profile_label", "temperature T [K]"}, {"profile_reference", "similarity profile"}, {"profile_xlabel", "y [m]"}});
+  plot("phase_change", ctx.output);
+  std::vector<Check> checks;
+  for (const auto& sm : samples) {
+    if (sm.t <= 0) continue;
+    std::printf("%s: t = %.3g s: film %.5g m against %.5g m (%+.2f %%); its volume per width %.5g m (%+.2f %%), the vapour %+.2f %% denser than rho_v\n",
+                ctx.name.c_str(), sm.t, sm.delta, sm.ref, 100 * (sm.delta / sm.ref - 1), sm.delta_volume, 100 * (sm.delta_volume / sm.ref - 1),
+                100 * (sm.rho / v.density - 1));
+    char q[64];
+    std::snprintf(q, sizeof q, "film_t%.3g", sm.t);
+    checks.push_back({q, sm.delta, sm.ref, 0.03, true});
+  }
+  const BoilingTally& tally = s.boiling_tally();
+  double waiting = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) waiting += f.evaporated_mass[i];
+  const double evaporated = tally[BoilingTally::latent] / b.latent_heat;
+  const double created = tally[BoilingTally::mass_created] - tally[BoilingTally::mass_absorbed];
+  std::printf("%s: vapour created %.6g kg (%g particles), waiting in the accumulators %.4g kg, L^-1 x interface heat %.6g kg\n",
+              ctx.name.c_str(), created, tally[BoilingTally::created], waiting, evaporated);
+  checks.push_back({"vapour_created_plus_waiting", created + waiting, evaporated, 1e-9, true});
+  const double e1 = Boiling<D, K>::summarise(cfg, f).energy;
+  const double balance = (e1 - e0) - (s.heat_in() + tally[BoilingTally::reservoir]);
+  std::printf("%s: energy E - E0 = %.9g J, heat through the wall %.9g J, reservoir %.9g J: residual %.3g J\n", ctx.name.c_str(), e1 - e0,
+              s.heat_in(), tally[BoilingTally::reservoir], balance);
+  checks.push_back({"energy_balance_residual_over_wall_heat", std::abs(balance) / std::abs(s.heat_in()), 0.0, 1e-9, false});
+  std::printf("%s: t = %.4g after %ld steps, %.3g s, %.3g fluid particle-steps/s\n", ctx.name.c_str(), s.time(), r.steps, r.wall_seconds,
+              r.particle_steps_per_second);
+  return checks;
+}
+
 // The frozen-layer channel (cases/frozen_layer_channel.toml, frozen particles held as walls;
 // cases/frozen_layer_channel_pseudo_fluid.toml, the solid a viscous pseudo-fluid): a channel
 // between plates at T_c < T_m (y_min) and T_h > T_m, started liquid at T_h, freezes a layer on
@@ -1244,6 +1332,11 @@ const std::vector<Validation>& registry() {
        dispatch_case("stefan_one_phase", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
          if constexpr (D == 2) return stefan<D, K>(c, lc);
          else { throw Error("the Stefan validation is 2-D"); return std::vector<Check>{}; }
+       })},
+      {"stefan_evaporation", "Stefan problem of evaporation (Welch & Wilson 2000), water and steam, 5 K: the film within 3 %, the mass and energy balances",
+       dispatch_case("stefan_evaporation", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
+         if constexpr (D == 2) return stefan_evaporation<D, K>(c, lc);
+         else { throw Error("the evaporation validation is 2-D"); return std::vector<Check>{}; }
        })},
       {"stefan_two_phase", "two-phase Stefan problem, St_l = St_s = 1: the front against Neumann within 3 %",
        dispatch_case("stefan_two_phase", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
