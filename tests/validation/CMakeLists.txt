@@ -66,6 +66,10 @@ sphase_add_validation(stefan_one_phase 300 validation)
 sphase_add_validation_with(stefan_one_phase_st0.1 stefan_one_phase 300 slow
                            --set phase[0].latent_heat=10 --set time.end=1.0 --set output.interval=0.05)
 sphase_add_validation(stefan_two_phase 300 validation)
+# Boiling (docs/validation.md): the Stefan problem of evaporation, both models (about 25 s each).
+sphase_add_validation(stefan_evaporation 300 validation)
+sphase_add_validation_with(stefan_evaporation_mass_conserving stefan_evaporation 300 validation
+                           --set boiling.model=mass_conserving)
 sphase_add_validation(frozen_layer_channel 300 validation)
 sphase_add_validation(frozen_layer_channel_pseudo_fluid 300 validation)
 sphase_add_validation_with(frozen_layer_channel_pseudo_fluid_continuity frozen_layer_channel_pseudo_fluid 300 validation

@@ -39,10 +39,11 @@ struct BoilingTally {
     mass_absorbed,  // the vapour mass absorbed [kg]
     latent,         // heat the interface took from the liquid, L ∫ ṁ dt (condensation counts negative) [J]
     reservoir,      // pushing: the energy the liquid reservoir supplied with the vapour it created, less what it took back [J]
+    rate,           // the interfacial mass-transfer rate of the last step, (its interface heat)/(L Δt) [kg/s]
     size
   };
   static constexpr const char* names[] = {"boiling_created", "boiling_absorbed", "boiling_merged", "boiling_mass_created",
-                                          "boiling_mass_absorbed", "boiling_latent", "boiling_reservoir"};
+                                          "boiling_mass_absorbed", "boiling_latent", "boiling_reservoir", "boiling_rate"};
   std::array<double, size> v{};
   double& operator[](Index k) { return v[k]; }
   double operator[](Index k) const { return v[k]; }

@@ -342,7 +342,7 @@ class Runner {
       if (s_.config().boiling.enabled) {  // engine/schemes/boiling.hpp; the counts and masses since t = 0
         const auto b = Boiling<D, Kernel>::summarise(s_.config(), f);
         const BoilingTally& t = s_.boiling_tally();
-        for (double v : {b.vapour_mass, b.vapour_volume, b.mass_transfer_rate, t[BoilingTally::created], t[BoilingTally::absorbed],
+        for (double v : {b.vapour_mass, b.vapour_volume, t[BoilingTally::rate], t[BoilingTally::created], t[BoilingTally::absorbed],
                          t[BoilingTally::merged], t[BoilingTally::mass_created], t[BoilingTally::mass_absorbed], t[BoilingTally::latent],
                          b.energy, t[BoilingTally::reservoir]})
           row.push_back(v);

@@ -79,10 +79,9 @@ class Boiling {
 
   bool on() const { return on_; }
   Real vapour_mass() const { return m_g_; }
-  /// What diagnostics.csv reports of a boiling case: the energy E of the header [J], the vapour's
-  /// mass [kg] and volume [m^D], and the interfacial mass-transfer rate Σ G (T − T_sat) / L of the
-  /// interface particles now [kg/s] (all per unit depth in 2-D).
-  struct Summary { Real energy = 0, vapour_mass = 0, vapour_volume = 0, mass_transfer_rate = 0; };
+  /// What diagnostics.csv reports of a boiling case: the energy E of the header [J] and the
+  /// vapour's mass [kg] and volume [m^D] (per unit depth in 2-D).
+  struct Summary { Real energy = 0, vapour_mass = 0, vapour_volume = 0; };
   static Summary summarise(const SimulationConfig& cfg, const FluidSet<D>& f) {
     const BoilingConfig& b = cfg.boiling;
     const Real c_l = cfg.phases[static_cast<std::size_t>(b.liquid)].heat_capacity;
@@ -95,10 +94,7 @@ class Boiling {
         out.vapour_mass += f.mass[i];
         out.vapour_volume += f.vol[i];
       }
-      if (f.phase[i] == b.liquid) {
-        out.energy += b.latent_heat * f.evaporated_mass[i];
-        out.mass_transfer_rate += f.interface_conductance[i] * (f.T[i] - b.saturation_temperature) / b.latent_heat;
-      }
+      if (f.phase[i] == b.liquid) out.energy += b.latent_heat * f.evaporated_mass[i];
     }
     return out;
   }
@@ -141,6 +137,7 @@ class Boiling {
     const Real dt = s.dt, L = cfg_.latent_heat;
     BoilingTally& tally = s.boiling;
     const bool saturated = cfg_.transfer == BoilingConfig::Transfer::Saturated;
+    Real heat = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Real G = f.interface_conductance[i];
       if (!(G > 0)) continue;
@@ -149,8 +146,10 @@ class Boiling {
       f.H[i] -= Q / f.mass[i];
       f.T[i] = f.H[i] / c_l_;
       f.evaporated_mass[i] += Q / L;
-      tally[BoilingTally::latent] += Q;
+      heat += Q;
     }
+    tally[BoilingTally::latent] += heat;
+    tally[BoilingTally::rate] = heat / (L * dt);
     // The particle changes.
     auto& ch = s.pending;
     std::vector<std::uint8_t> remove;
