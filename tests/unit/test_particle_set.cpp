@@ -31,6 +31,9 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     f.conductivity[i] = 18 + k;
     f.liquid_fraction[i] = 19 + k;
     f.frozen[i] = static_cast<std::int32_t>(i % 3);
+    f.evaporated_mass[i] = 20 + k;
+    f.interface_conductance[i] = 21 + k;
+    f.vapour_normal[i] = Vec<2>{{0, 22 + k}};
     f.colour[i] = 6 + k;
     f.normal[i] = Vec<2>{{7 + k, 0}};
     f.unit_normal[i] = Vec<2>{{0, 8 + k}};
@@ -64,6 +67,9 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
     EXPECT_EQ(f.conductivity[k], 18 + o);
     EXPECT_EQ(f.liquid_fraction[k], 19 + o);
     EXPECT_EQ(f.frozen[k], static_cast<std::int32_t>(old_of[k] % 3));
+    EXPECT_EQ(f.evaporated_mass[k], 20 + o);
+    EXPECT_EQ(f.interface_conductance[k], 21 + o);
+    EXPECT_EQ(f.vapour_normal[k][1], 22 + o);
     EXPECT_EQ(f.colour[k], 6 + o);
     EXPECT_EQ(f.normal[k][0], 7 + o);
     EXPECT_EQ(f.unit_normal[k][1], 8 + o);
@@ -75,7 +81,7 @@ TEST(ParticleSet, ReorderMovesEveryFieldTogether) {
   }
   int fields = 0;
   f.for_each_field([&](const FieldInfo&, auto&) { ++fields; });
-  EXPECT_EQ(fields, 28);  // the test covers every declared field
+  EXPECT_EQ(fields, 31);  // the test covers every declared field
 }
 
 TEST(Gravity, RampsFromZeroToFullValue) {
