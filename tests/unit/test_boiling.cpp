@@ -8,9 +8,11 @@
 #include <memory>
 #include <string>
 
+#include "io/io_test_dir.hpp"
 #include "sphase/cases/lattice_fill.hpp"
 #include "sphase/engine/solver.hpp"
 #include "sphase/io/case_config.hpp"
+#include "sphase/io/checkpoint.hpp"
 #include "sphase/kernels/kernels.hpp"
 #include "sphase/physics/phase_change/evaporation_szewc_pozorski.hpp"
 
@@ -22,8 +24,12 @@ using Solver2 = CaseSolver<2, WendlandC2<2>>;
 
 // A 12 × 6 film of steam on a wall held 5 K above saturation under 10 rows of water with a free
 // top; dx = 1e-5 m, h = 2 dx, periodic in x.
-std::string film_case(const std::string& boiling_extra) {
-  return R"(
+std::string film_case(const std::string& boiling_extra, double wall = 378.15, double vapour_top = 378.15) {
+  char temps[256];
+  std::snprintf(temps, sizeof temps, "y_min = { temperature = %.17g }\n", wall);
+  char profile[256];
+  std::snprintf(profile, sizeof profile, "temperature = \"%.17g - (%.17g - 373.15)*y/6e-5\"\n", vapour_top, vapour_top);
+  std::string text = R"(
 name = "film"
 dimension = 2
 [domain]
@@ -35,8 +41,7 @@ x_max = "periodic"
 y_min = "no_slip"
 y_max = "open"
 [domain.thermal]
-y_min = { temperature = 378.15 }
-[particles]
+@WALL@[particles]
 resolution = 12
 smoothing_length_ratio = 2.0
 [[phase]]
@@ -67,8 +72,7 @@ phase = "steam"
 shape = "box"
 min = [0.0, 0.0]
 max = [1.2e-4, 6.0e-5]
-temperature = "378.15 - 5*y/6e-5"
-[boiling]
+@PROFILE@[boiling]
 liquid = "water"
 vapour = "steam"
 saturation_temperature = 373.15
@@ -77,10 +81,13 @@ latent_heat = 2.26e6
 [time]
 end = 1.0
 )";
+  text.replace(text.find("@WALL@"), 6, temps);
+  text.replace(text.find("@PROFILE@"), 9, profile);
+  return text;
 }
 
-std::unique_ptr<Solver2> make_film(const std::string& extra) {
-  io::CaseDocument doc = io::CaseDocument::from_string(film_case(extra), "film.toml");
+std::unique_ptr<Solver2> make_film(const std::string& extra, double wall = 378.15, double vapour_top = 378.15) {
+  io::CaseDocument doc = io::CaseDocument::from_string(film_case(extra, wall, vapour_top), "film.toml");
   const SimulationConfig c = io::read_case(doc);
   return std::make_unique<Solver2>(c, cases::fill_fluid<2>(c), cases::fill_walls<2>(c));
 }
@@ -229,14 +236,20 @@ TEST(Boiling, MassConservingCreationKeepsTheCentreOfMassAndMergesALightParticle)
   EXPECT_TRUE(found_a);
   const Totals t1 = totals(*s);
   EXPECT_NEAR(t1.mass, t0.mass, 1e-14 * t0.mass);
+  EXPECT_NEAR(t1.energy - t0.energy, s->heat_in(), 1e-13 * t0.energy);  // the merged particle's energy kept
 }
 
 TEST(Boiling, RestartsBitForBitWithParticlesCreated) {
+  // Through a checkpoint file: the fields (the accumulators among them) and the tally.
+  io::test_support::ScratchDir dir;
   auto a = make_film("");
   for (int k = 0; k < 1500; ++k) a->step();
-  const auto state = a->state();
+  io::CheckpointInfo info;
+  info.kernel = WendlandC2<2>::name;
+  io::write_checkpoint<2>(dir.path() / "checkpoint.h5", info, a->state());
   auto b = make_film("");
-  b->restore(state);
+  b->restore(io::read_checkpoint<2>(dir.path() / "checkpoint.h5", WendlandC2<2>::name).state);
+  for (int k = 0; k < BoilingTally::size; ++k) EXPECT_EQ(a->boiling_tally().v[k], b->boiling_tally().v[k]);
   for (int k = 0; k < 1500; ++k) {
     a->step();
     b->step();
@@ -252,4 +265,32 @@ TEST(Boiling, RestartsBitForBitWithParticlesCreated) {
   }
   for (int k = 0; k < BoilingTally::size; ++k) EXPECT_EQ(a->boiling_tally().v[k], b->boiling_tally().v[k]);
   EXPECT_EQ(a->time(), b->time());
+}
+
+TEST(Boiling, CondensationOnASubcooledWallAbsorbsVapour) {
+  // The wall 5 K below saturation under a film of vapour at T_sat: the wall cools the vapour,
+  // the interface row (held at T_sat) gives heat to it, its accounts go negative (the latent
+  // heat of condensation) and vapour particles are absorbed: the film thins. Mass and energy
+  // balance as for evaporation.
+  for (const char* model : {"pushing", "mass_conserving"}) {
+    SCOPED_TRACE(model);
+    auto s = make_film(std::string("model = \"") + model + "\"", 368.15, 373.15);
+    const Totals t0 = totals(*s);
+    for (int k = 0; k < 3000; ++k) s->step();
+    const Totals t1 = totals(*s);
+    const BoilingTally& b = s->boiling_tally();
+    EXPECT_EQ(b[BoilingTally::created], 0);
+    EXPECT_GE(b[BoilingTally::absorbed], 5);
+    EXPECT_LT(b[BoilingTally::latent], 0);
+    EXPECT_EQ(t0.vapour - t1.vapour, static_cast<std::size_t>(b[BoilingTally::absorbed]));
+    double waiting = 0;
+    for (std::size_t i = 0; i < s->fluid().size(); ++i) waiting += s->fluid().evaporated_mass[i];
+    EXPECT_NEAR(-b[BoilingTally::mass_absorbed] + waiting, b[BoilingTally::latent] / 2.26e6, 1e-12 * b[BoilingTally::mass_absorbed]);
+    if (std::string(model) == "pushing") {
+      EXPECT_NEAR(t0.mass - t1.mass, b[BoilingTally::mass_absorbed], 1e-14 * t0.mass);
+    } else {
+      EXPECT_NEAR(t1.mass, t0.mass, 1e-14 * t0.mass);
+    }
+    EXPECT_NEAR(t1.energy - t0.energy, s->heat_in() + b[BoilingTally::reservoir], 1e-12 * t0.energy);
+  }
 }

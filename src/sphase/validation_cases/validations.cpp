@@ -841,13 +841,16 @@ template <int D, class K>
 std::vector<Check> stefan_evaporation(Context& ctx, const io::LoadedCase& lc) {
   const SimulationConfig& cfg = lc.config;
   const BoilingConfig& b = cfg.boiling;
-  SPHASE_REQUIRE(D == 2 && b.enabled && cfg.heat.walls[1][0].kind == ThermalWallConfig::Kind::Temperature &&
-                     cfg.boundary[0][0] == BoundaryKind::Periodic,
-                 "the evaporation validation needs a 2-D column periodic in x that boils, with y_min at a fixed temperature");
+  SPHASE_REQUIRE(b.enabled && cfg.heat.walls[1][0].kind == ThermalWallConfig::Kind::Temperature &&
+                     cfg.boundary[0][0] == BoundaryKind::Periodic && (D == 2 || cfg.boundary[2][0] == BoundaryKind::Periodic),
+                 "the evaporation validation needs a column periodic across y (in x, and z in 3-D) that boils, with y_min at a "
+                 "fixed temperature");
   const PhaseConfig& v = cfg.phases[static_cast<std::size_t>(b.vapour)];
   const double t_w = std::stod(cfg.heat.walls[1][0].temperature), dT = t_w - b.saturation_temperature;
   const double beta = evaporation_beta(v.heat_capacity, dT, b.latent_heat);
-  const double width = cfg.domain_max[0] - cfg.domain_min[0];
+  double width = 1;  // the column's cross-section (a width in 2-D, an area in 3-D)
+  for (int d = 0; d < D; ++d)
+    if (d != 1) width *= cfg.domain_max[d] - cfg.domain_min[d];
   const double alpha = v.conductivity / (v.density * v.heat_capacity);
   std::printf("%s: beta = %.10f (Welch & Wilson: beta e^beta^2 erf beta = c_v dT / (L sqrt(pi)))\n", ctx.name.c_str(), beta);
   struct Sample { double t, delta, delta_volume, rho, ref; };
@@ -1335,8 +1338,7 @@ const std::vector<Validation>& registry() {
        })},
       {"stefan_evaporation", "Stefan problem of evaporation (Welch & Wilson 2000), water and steam, 5 K: the film within 3 %, the mass and energy balances",
        dispatch_case("stefan_evaporation", []<int D, class K>(Context& c, const io::LoadedCase& lc) {
-         if constexpr (D == 2) return stefan_evaporation<D, K>(c, lc);
-         else { throw Error("the evaporation validation is 2-D"); return std::vector<Check>{}; }
+         return stefan_evaporation<D, K>(c, lc);
        })},
       {"stefan_two_phase", "two-phase Stefan problem, St_l = St_s = 1: the front against Neumann within 3 %",
        dispatch_case("stefan_two_phase", []<int D, class K>(Context& c, const io::LoadedCase& lc) {

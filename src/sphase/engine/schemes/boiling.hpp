@@ -205,9 +205,15 @@ class Boiling {
       }
       if (conserve && f.mass[i] < merge_mass_) merge(s, i, remove, mark);
     }
-    if (!remove.empty()) ch.remove = std::move(remove);
-    // The masses changed: the first half kick's heat Σ m dH/dt with the new ones.
-    if (conserve && (!ch.copy_from.empty() || !ch.remove.empty())) {
+    // A particle removed after the drift takes no heat in this step's first half kick (its
+    // energy was counted when it was absorbed or merged); the masses changed: the first half
+    // kick's heat Σ m dH/dt with the new ones.
+    const bool removals = !remove.empty();
+    if (removals)
+      for (std::size_t i = 0; i < n; ++i)
+        if (remove[i]) f.dHdt[i] = 0;
+    if (removals) ch.remove = std::move(remove);
+    if (removals || (conserve && !ch.copy_from.empty())) {
       Real rate = 0;
       for (std::size_t i = 0; i < n; ++i) rate += f.mass[i] * f.dHdt[i];
       s.heat_rate = rate;
