@@ -138,7 +138,7 @@ struct BoilingConfig {
   Transfer transfer = Transfer::Saturated;     // the paper's pushing (the liquid an infinite reservoir) or its mass-conserving successor
   Real band_min = 0, band_max = 0.85;  // a liquid particle with band_min <= c~ < band_max is at the interface [-]
   Real vapour_particle_mass = 0;    // m_G [kg] (per unit depth in 2-D); 0: the vapour's lattice mass ρ_v V
-  Real creation_distance = 0.5;     // a new vapour particle's distance from its liquid particle, along the normal [dx]
+  Real creation_distance = 1.5;     // a new vapour particle appears along the normal at 0.5 dx to this, in the largest gap [dx]
   Real merge_fraction = 0.5;        // mass-conserving: a liquid particle below this share of its lattice mass merges into its neighbours [-]
 };
 

@@ -1021,7 +1021,7 @@ SimulationConfig read_case(CaseDocument& doc) {
                                  "at the interface; the first liquid row of a plane interface has 0.69 at h = 2 dx, 0.75 at 1.5 dx)");
     b.band_min = band[0];
     b.band_max = band[1];
-    b.creation_distance = bt->real("creation_distance", 0.5, {0.0, 4.0, true, false});
+    b.creation_distance = bt->real("creation_distance", 1.5, {0.5, 4.0, false, false});
     const double lattice_volume = std::pow(c.dx, c.dim);
     const double m_vapour = c.phases[b.vapour].density * lattice_volume, m_liquid = c.phases[b.liquid].density * lattice_volume;
     b.vapour_particle_mass = bt->real("vapour_particle_mass", 0.0, Range::non_negative());  // 0: the vapour's lattice mass

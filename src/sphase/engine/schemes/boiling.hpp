@@ -9,8 +9,9 @@
 //     from each interface particle (its temperature relaxes to T_sat) and added to its
 //     evaporated mass M += Q / L; then the particle changes of the step, queued as one batch
 //     (applied after the drift, with one list rebuild):
-//       · M ≥ m_G: a vapour particle of mass m_G appears at distance h along the normal, into
-//         the vapour, with the particle's velocity; M −= m_G (one per particle and step).
+//       · M ≥ m_G: a vapour particle of mass m_G appears along the normal, into the vapour, in
+//         the largest gap between 0.5 dx and creation_distance, with the particle's velocity;
+//         M −= m_G (one per particle and step).
 //         Pushing (the paper): the liquid keeps its mass (an infinite reservoir). Mass
 //         conserving: m_G is taken from the liquid particle, which moves back by
 //         m_G h / m_l' so that the pair's centre of mass and momentum are unchanged.
@@ -163,9 +164,10 @@ class Boiling {
     for (std::size_t i = 0; i < n; ++i) {
       if (f.phase[i] != cfg_.liquid || removed(i)) continue;
       Real& M = f.evaporated_mass[i];
-      if (M >= threshold(f.id[i]) && norm2(f.vapour_normal[i]) > 0) {
-        // A vapour particle at h along the normal (placed after the drift, in the edit).
-        created_.push_back({i, f.vapour_normal[i], f.H[i] - offset_});
+      const VecD offset = M >= threshold(f.id[i]) && norm2(f.vapour_normal[i]) > 0 ? placement(s, i) : VecD{};
+      if (norm2(offset) > 0) {
+        // A vapour particle in the largest gap along the normal (placed after the drift, in the edit).
+        created_.push_back({i, offset, f.H[i] - offset_});
         ch.copy_from.push_back(i);
         M -= m_g_;
         tally[BoilingTally::created] += 1;
@@ -219,16 +221,15 @@ class Boiling {
       s.heat_rate = rate;
     }
     if (ch.copy_from.empty()) return;
-    const Real h = cfg_.creation_distance * dx_;
-    ch.edit = [this, h, conserve, &s](FluidSet<D>& fl, std::size_t k, std::size_t idx) {
+    ch.edit = [this, conserve, &s](FluidSet<D>& fl, std::size_t k, std::size_t idx) {
       const Created& c = created_[k];
       const std::size_t src = c.from;
       fl.phase[idx] = cfg_.vapour;
       fl.mass[idx] = m_g_;
-      fl.x[idx] = fl.x[src] + h * c.normal;
+      fl.x[idx] = fl.x[src] + c.offset;
       s.wrap_periodic(fl.x[idx]);
       if (conserve) {  // the pair's centre of mass where the liquid particle was
-        fl.x[src] -= (m_g_ / fl.mass[src]) * h * c.normal;
+        fl.x[src] -= (m_g_ / fl.mass[src]) * c.offset;
         s.wrap_periodic(fl.x[src]);
       }
       fl.rho[idx] = rho_v_;
@@ -250,7 +251,35 @@ class Boiling {
     return m_g_ * (1 + xi);
   }
 
-  struct Created { std::size_t from; VecD normal; Real enthalpy; };
+  struct Created { std::size_t from; VecD offset; Real enthalpy; };  // offset: from the liquid particle
+
+  // Where the vapour particle of liquid particle i appears: along its normal into the vapour, at
+  // the distance d ∈ {0.5, 0.75, …, creation_distance} dx whose point is farthest from every
+  // particle within the support and from the step's earlier new particles (the nearest d of
+  // equal ones), so that it takes a gap rather than a place already held.
+  VecD placement(const System& s, std::size_t i) const {
+    const FluidSet<D>& f = s.fluid;
+    const VecD n = f.vapour_normal[i];
+    VecD best{};
+    Real best_gap = -1;
+    for (Real d = 0.5; d <= cfg_.creation_distance + 1e-9; d += 0.25) {
+      VecD p = f.x[i] + (d * dx_) * n;
+      s.wrap_periodic(p);
+      bool inside = true;  // within the domain (walls are outside it)
+      for (int a = 0; a < D; ++a) inside = inside && (s.box.periodic[a] || (p[a] > s.box.lo[a] && p[a] < s.box.hi[a]));
+      if (!inside) break;
+      Real gap2 = std::numeric_limits<Real>::infinity();
+      s.fluid_cells.for_each_neighbor(p, f.x, s.support, [&](std::uint32_t, const VecD&, Real r2) { gap2 = std::min(gap2, r2); });
+      s.wall_cells.for_each_neighbor(p, s.walls.x, s.support, [&](std::uint32_t, const VecD&, Real r2) { gap2 = std::min(gap2, r2); });
+      for (const Created& c : created_) gap2 = std::min(gap2, norm2(s.box.min_image(f.x[c.from] + c.offset - p)));
+      if (gap2 > best_gap * (1 + 1e-12)) {
+        best_gap = gap2;
+        best = (d * dx_) * n;
+      }
+      if (d >= cfg_.creation_distance) break;
+    }
+    return best_gap > 0 ? best : VecD{};  // 0: no place inside the domain
+  }
 
   // Merges liquid particle i into its liquid neighbours within the support (mass-conserving model).
   template <class Mark>
