@@ -59,6 +59,8 @@ TEST(Expression, ConstantsAndFunctions) {
   EXPECT_DOUBLE_EQ(eval("sqrt(16)"), 4.0);
   EXPECT_DOUBLE_EQ(eval("abs(-3.5)"), 3.5);
   EXPECT_DOUBLE_EQ(eval("tanh(0)"), 0.0);
+  EXPECT_DOUBLE_EQ(eval("erf(0.5)"), 0.5204998778130465);  // (Abramowitz & Stegun, table 7.1)
+  EXPECT_NEAR(eval("erfc(0.5) + erf(0.5)"), 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(eval("min(3, -1)"), -1.0);
   EXPECT_DOUBLE_EQ(eval("max(3, -1)"), 3.0);
   EXPECT_DOUBLE_EQ(eval("pow(2, 10)"), 1024.0);

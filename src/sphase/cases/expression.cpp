@@ -42,6 +42,8 @@ enum Code : std::uint8_t {
   kAbs,
   kFloor,
   kCeil,
+  kErf,
+  kErfc,
 };
 
 bool is_binary(std::uint8_t c) { return c >= kAdd && c <= kAtan2; }
@@ -80,6 +82,8 @@ double apply1(std::uint8_t c, double a) {
     case kAbs: return std::fabs(a);
     case kFloor: return std::floor(a);
     case kCeil: return std::ceil(a);
+    case kErf: return std::erf(a);
+    case kErfc: return std::erfc(a);
     default: return std::nan("");
   }
 }
@@ -95,6 +99,7 @@ constexpr Function kFunctions[] = {
     {"acos", 1, kAcos},   {"atan", 1, kAtan}, {"sinh", 1, kSinh},   {"cosh", 1, kCosh},
     {"tanh", 1, kTanh},   {"exp", 1, kExp},   {"log", 1, kLog},     {"log10", 1, kLog10},
     {"sqrt", 1, kSqrt},   {"abs", 1, kAbs},   {"floor", 1, kFloor}, {"ceil", 1, kCeil},
+    {"erf", 1, kErf},     {"erfc", 1, kErfc},
     {"min", 2, kMin},     {"max", 2, kMax},   {"pow", 2, kPow},     {"atan2", 2, kAtan2},
 };
 
