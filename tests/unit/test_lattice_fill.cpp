@@ -139,3 +139,21 @@ TEST(LatticeFill, DomainMustBeWholeSpacings) {
   c.regions = {box(0, {0, 0}, {1, 2})};
   EXPECT_THROW(cases::fill_fluid<2>(c), Error);
 }
+
+TEST(LatticeFill, RegionVelocityFromItsExpressionsTheLastRegionDecides) {
+  SimulationConfig c = unit_square(0.1);
+  RegionConfig moving = box(1, {0, 0}, {1, 1});
+  moving.velocity = {"2*x", "-y + 0.5"};
+  c.regions = {box(0, {0, 0}, {1, 2}), moving, box(0, {0, 0}, {0.3, 0.3})};  // the last one at rest
+  const auto f = cases::fill_fluid<2>(c);
+  ASSERT_EQ(f.velocity.size(), f.x.size());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    const double x = f.x[i][0], y = f.x[i][1];
+    const bool in_last = x <= 0.3 && y <= 0.3, in_moving = y <= 1 && !in_last;
+    EXPECT_DOUBLE_EQ(f.velocity[i][0], in_moving ? 2 * x : 0.0);
+    EXPECT_DOUBLE_EQ(f.velocity[i][1], in_moving ? -y + 0.5 : 0.0);
+    checked += in_moving;
+  }
+  EXPECT_EQ(checked, 100u - 9u);  // 10 × 10 below y = 1, less the 3 × 3 corner
+}

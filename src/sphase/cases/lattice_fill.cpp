@@ -32,10 +32,12 @@ struct CompiledRegion {
   std::optional<Expression> height;
   std::optional<Expression> surface;      // Inside: the level-set function
   std::optional<Expression> temperature;  // initial temperature here, if the region gives one
+  std::vector<Expression> velocity;       // initial velocity here, per axis, if the region gives one
   std::vector<CompiledRegion> parts;
 
   explicit CompiledRegion(const RegionConfig& r) : region(&r) {
     if (!r.temperature.empty()) temperature = Expression::parse(r.temperature, coordinate_names<D>());
+    for (const auto& v : r.velocity) velocity.push_back(Expression::parse(v, coordinate_names<D>()));
     if (r.shape == RegionConfig::Shape::Below || r.shape == RegionConfig::Shape::Above) {
       std::vector<std::string> vars{"x"};
       if (D == 3) vars.push_back("y");
@@ -130,9 +132,11 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
     const Expression* temperature = heat ? &*t0 : nullptr;
     const std::string* where = &cfg.heat.initial_temperature_where;
     const std::string* text = &cfg.heat.initial_temperature;
+    const CompiledRegion<D>* moving = nullptr;  // the last region containing x: its velocity, if it gives one
     for (const auto& r : regions)
       if (r.contains(x)) {
         phase = r.region->phase;
+        moving = &r;
         if (r.temperature) {
           temperature = &*r.temperature;
           where = &r.region->temperature_where;
@@ -142,6 +146,20 @@ FluidLattice<D> fill_fluid(const SimulationConfig& cfg) {
     if (phase >= 0) {
       out.x.push_back(x);
       out.phase.push_back(phase);
+      Vec<D> u{};
+      if (moving && !moving->velocity.empty())
+        for (int d = 0; d < D; ++d) {
+          u[d] = evaluate_at<D>(moving->velocity[static_cast<std::size_t>(d)], x);
+          if (!(std::abs(u[d]) <= 1e100)) {
+            std::ostringstream os;
+            os << moving->region->velocity_where << ": component " << d + 1 << ", '" << excerpt(moving->region->velocity[static_cast<std::size_t>(d)])
+               << "', is " << u[d] << " at the particle x = " << x[0];
+            for (int a = 1; a < D; ++a) os << ", " << "xyz"[a] << " = " << x[a];
+            os << "; the initial velocity must be finite (within 1e100) on every particle of the region";
+            throw Error(os.str());
+          }
+        }
+      out.velocity.push_back(u);
       if (heat) {
         const double t = evaluate_at<D>(*temperature, x);
         if (!(std::abs(t) <= 1e100)) {

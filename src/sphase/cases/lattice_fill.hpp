@@ -15,6 +15,7 @@ struct FluidLattice {
   std::vector<Vec<D>> x;
   std::vector<std::int32_t> phase;
   std::vector<Real> temperature;  // initial temperature (heat transfer only; else empty) [K]
+  std::vector<Vec<D>> velocity;   // initial velocity (empty: all at rest) [m/s]
 };
 
 template <int D>

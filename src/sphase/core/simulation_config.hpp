@@ -112,6 +112,8 @@ struct RegionConfig {
   std::vector<RegionConfig> parts;     // Union
   std::string temperature;             // initial temperature here (a number or an expression of x, y, z); "": the default [K]
   std::string temperature_where;       // the key in the case file, for errors found on the particles
+  std::vector<std::string> velocity;   // initial velocity here, one number or expression of x, y, z per axis; empty: at rest [m/s]
+  std::string velocity_where;
 };
 
 /// Surface tension between two phases (paper eqs. 25-28).

@@ -267,7 +267,7 @@ class Solver {
       const int ph = lattice.phase[i];
       SPHASE_REQUIRE(ph >= 0 && ph < static_cast<int>(cfg.phases.size()), "internal: bad phase index " << ph);
       f.x[i] = lattice.x[i];
-      f.v[i] = VecD{};
+      f.v[i] = lattice.velocity.empty() ? VecD{} : lattice.velocity[i];
       f.a[i] = VecD{};
       f.phase[i] = ph;
       f.rho[i] = rho_start.empty() ? cfg.phases[ph].density : rho_start[i];

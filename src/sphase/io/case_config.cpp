@@ -110,6 +110,20 @@ RegionConfig read_region(Table t, int dim, const std::map<std::string, int>& pha
     }
     else if (t.has("temperature"))
       t.fail("temperature", "an initial temperature needs heat transfer: add a [heat] table (docs/case-format.md)");
+    if (t.has("velocity")) {
+      r.velocity = t.strings("velocity");
+      if (r.velocity.size() != static_cast<std::size_t>(dim))
+        t.fail("velocity", "give " + std::to_string(dim) + " components, each a number or an expression of the coordinates in quotes, e.g. " +
+                               (dim == 2 ? "[\"0.1\", \"0\"]" : "[\"0.1\", \"0\", \"0\"]"));
+      for (const std::string& text : r.velocity) {
+        try {
+          (void)cases::Expression::parse(text, coordinate_names(dim));
+        } catch (const Error& e) {
+          t.fail("velocity", e.what());
+        }
+      }
+      r.velocity_where = t.where("velocity");
+    }
   }
   const std::string shape = t.choice("shape", {"box", "ball", "below", "above", "inside", "union"});
   const auto n = static_cast<std::size_t>(dim);
