@@ -1062,6 +1062,17 @@ SimulationConfig read_case(CaseDocument& doc) {
     if (c.heat.buoyancy != HeatConfig::Buoyancy::None)
       heat->fail("buoyancy", "thermal buoyancy beside boiling has not been validated yet: remove heat.buoyancy (the weight of the "
                              "phases acts through their densities)");
+    // Tested (tests/unit/test_boiling.cpp, validate stefan_evaporation) with the liquid and its
+    // vapour alone and without the interface forces.
+    if (c.phases.size() > 2)
+      bt->fail("liquid", "boiling has been validated with two phases, the liquid and its vapour; the case defines " +
+                             std::to_string(c.phases.size()));
+    if (c.has_surface_tension())
+      root.fail("interface", "surface tension beside boiling has not been validated yet: remove the [[interface.surface_tension]] table");
+    if (c.interface_sharpness > 0)
+      root.fail("interface", "the interface-sharpness force beside boiling has not been validated yet: remove interface.sharpness");
+    if (c.viscous_term == ViscousTerm::FullStress)
+      part.fail("viscous_term", "\"full_stress\" beside boiling has not been validated yet: use \"hu_adams2006\"");
   }
 
   // The difference form of the pressure term (physics/pressure/pressure_difference_monaghan1992.hpp).

@@ -6,16 +6,19 @@
 //     band_min <= c̃ < band_max (at the interface), its conductance G = k S / φ (eq. 52) and the
 //     unit normal into the vapour, −∇c/|∇c| (physics/phase_change/evaporation_szewc_pozorski.hpp);
 //   - at the start of each step: the interface heat Q = m (H − H_sat)(1 − e^{−G Δt/(m c)}) taken
-//     from each interface particle (its temperature relaxes to T_sat) and added to its
+//     from each interface particle (its temperature relaxes to T_sat; with the saturated
+//     interface, the default, Q = m (H − H_sat): it is back at T_sat) and added to its
 //     evaporated mass M += Q / L; then the particle changes of the step, queued as one batch
 //     (applied after the drift, with one list rebuild):
-//       · M ≥ m_G: a vapour particle of mass m_G appears along the normal, into the vapour, in
+//       · M ≥ m_G (1 + ξ), ξ ∈ [−½, ½) from the particle's id: a vapour particle of mass m_G
+//         appears along the normal, into the vapour, in
 //         the largest gap between 0.5 dx and creation_distance, with the particle's velocity;
 //         M −= m_G (one per particle and step).
 //         Pushing (the paper): the liquid keeps its mass (an infinite reservoir). Mass
 //         conserving: m_G is taken from the liquid particle, which moves back by
-//         m_G h / m_l' so that the pair's centre of mass and momentum are unchanged.
-//       · M ≤ −m_G (condensation): the nearest vapour particle within the support is
+//         m_G d / m_l' (d the new particle's offset) so that the pair's centre of mass and
+//         momentum are unchanged.
+//       · M ≤ −m_G (1 + ξ) (condensation): the nearest vapour particle within the support is
 //         absorbed; M += m_v. Mass conserving: the liquid particle takes its mass, momentum,
 //         centre of mass and energy.
 //       · mass conserving, m_l < merge_fraction × its lattice mass: the particle is merged
