@@ -15,6 +15,7 @@
 #include "sphase/io/checkpoint.hpp"
 #include "sphase/kernels/kernels.hpp"
 #include "sphase/physics/phase_change/evaporation_szewc_pozorski.hpp"
+#include "sphase/validation_cases/stefan_reference.hpp"
 
 using namespace sphase;
 
@@ -107,6 +108,11 @@ Totals totals(const Solver2& s) {
 }
 
 }  // namespace
+
+TEST(Boiling, WelchWilsonGrowthConstant) {
+  // REFERENCES.md: water and steam at 1 atm, ΔT_w = 5 K: β = 0.0473520909.
+  EXPECT_NEAR(validation::evaporation_beta(2030, 5, 2.26e6), 0.0473520909, 1e-10);
+}
 
 TEST(Boiling, InterfaceTermAndHeatByHand) {
   // Eq. (52) integrated over dt: m = 2, c = 3, G = 6, dt = 1: Q = m (H − H_sat)(1 − e^{−1}).

@@ -45,6 +45,13 @@ struct ParticleSystem {
   Real heat_rate = 0, heat_in = 0;
   BoilingTally boiling{};  // what boiling has done since t = 0 (engine/schemes/boiling.hpp)
 
+  /// Σ_i m_i dH_i/dt in particle order (the same digits on any thread count) [W].
+  Real sum_heat_rate() const {
+    Real rate = 0;
+    for (std::size_t i = 0; i < fluid.size(); ++i) rate += fluid.mass[i] * fluid.dHdt[i];
+    return rate;
+  }
+
   /// The particle changes of one step, applied together (apply_changes): copies of particles
   /// (each with a new id; `edit(f, k, i)` sets the fields of the k-th copy, at index i) and
   /// removals (`remove`: empty, or one flag per particle as they were before the copies).

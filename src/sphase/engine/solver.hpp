@@ -156,9 +156,7 @@ class Solver {
     s_.limit = st.limit;
     s_.heat_in = st.heat_in;
     s_.boiling = st.boiling;
-    s_.heat_rate = 0;  // the rate of the restored dH/dt, summed as the passes sum it
-    if (s_.cfg.heat.enabled)
-      for (std::size_t i = 0; i < s_.fluid.size(); ++i) s_.heat_rate += s_.fluid.mass[i] * s_.fluid.dHdt[i];
+    s_.heat_rate = s_.cfg.heat.enabled ? s_.sum_heat_rate() : 0;  // the rate of the restored dH/dt, summed as the passes sum it
   }
   // ---- end of checkpoint and restart.
 

@@ -55,7 +55,6 @@ class Boiling {
 
   static FieldMask fluid_fields(const SimulationConfig& cfg) { return cfg.boiling.enabled ? Term::reads::mask | Fields::mask : 0; }
 
-  Boiling() = default;
   Boiling(const SimulationConfig& cfg, const Kernel& kernel) : cfg_(cfg.boiling), kernel_(kernel), on_(cfg.boiling.enabled) {
     if (!on_) return;
     const PhaseConfig& l = cfg.phases[static_cast<std::size_t>(cfg_.liquid)];
@@ -218,11 +217,7 @@ class Boiling {
       for (std::size_t i = 0; i < n; ++i)
         if (remove[i]) f.dHdt[i] = 0;
     if (removals) ch.remove = std::move(remove);
-    if (removals || (conserve && !ch.copy_from.empty())) {
-      Real rate = 0;
-      for (std::size_t i = 0; i < n; ++i) rate += f.mass[i] * f.dHdt[i];
-      s.heat_rate = rate;
-    }
+    if (removals || (conserve && !ch.copy_from.empty())) s.heat_rate = s.sum_heat_rate();
     if (ch.copy_from.empty()) return;
     ch.edit = [this, conserve, &s](FluidSet<D>& fl, std::size_t k, std::size_t idx) {
       const Created& c = created_[k];
@@ -279,7 +274,6 @@ class Boiling {
         best_gap = gap2;
         best = (d * dx_) * n;
       }
-      if (d >= cfg_.creation_distance) break;
     }
     return best_gap > 0 ? best : VecD{};  // 0: no place inside the domain
   }

@@ -567,11 +567,7 @@ class MultiphasePasses {
     s.pairs += force_pairs_.load(std::memory_order_relaxed);
     s.pairs += frozen_pairs_.load(std::memory_order_relaxed);
     s.pairs += boiling_.take_pairs();
-    if (s.cfg.heat.enabled) {  // Σ m dH/dt in particle order (the same digits on any thread count)
-      Real rate = 0;
-      for (std::size_t i = 0; i < s.fluid.size(); ++i) rate += s.fluid.mass[i] * s.fluid.dHdt[i];
-      s.heat_rate = rate;
-    }
+    if (s.cfg.heat.enabled) s.heat_rate = s.sum_heat_rate();
   }
 
   // Density (number-density summation, or the continuity form's V = m/ρ), pressure from the
